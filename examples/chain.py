@@ -134,7 +134,7 @@ def run(setup, full=True, progress=None):
     contact = np.zeros(6)
     j = setup.contact_joint
     t_on, t_off = setup.contact_onset, setup.contact_onset + setup.contact_duration
-    wall = time.perf_counter()
+    wall, cpu = time.perf_counter(), time.process_time()
     for k in range(n):
         tk = t[k]
         ref = traj_out.get()
@@ -163,8 +163,8 @@ def run(setup, full=True, progress=None):
             f.step(tk, h)
         if progress is not None and (k + 1) % 100 == 0:
             progress(k + 1)
-    wall = time.perf_counter() - wall
-    out = {'t': t, 'r': r, 'wall_time': wall, 'real_time_factor': setup.stop / wall,
+    wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
+    out = {'t': t, 'r': r, 'wall_time': wall, 'cpu_time': cpu, 'real_time_factor': setup.stop / wall,
            'step_max': step_max, 'plant_warnings': robot.warnings(), 'q0': q0, 'qd0': qd0}
     if full:
         out.update(log)

@@ -103,10 +103,10 @@ class Fmu:
     """One instance, set up at t = 0 and left in initialization mode (call `start()`).
 
     `start_values` maps scalar names (or vector base names, see `expand`) to values, set with
-    the variable's own type."""
+    the variable's own type. `path`: the archive, when it is not fmu/<name>.fmu."""
 
-    def __init__(self, name, start_values=None):
-        path = os.path.join(ROOT, 'fmu', name + '.fmu')
+    def __init__(self, name, start_values=None, path=None):
+        path = path or os.path.join(ROOT, 'fmu', name + '.fmu')
         self.md, self.dir = _extracted(path)
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.instance_name = f'{name}#{next(_names)}'
