@@ -17,8 +17,10 @@ feedback loop before the plant, whose outputs do not depend on its torques.
     .venv/bin/python examples/container.py [--fmu fmu/UR10e_CollisionExperiment.fmu] [--run]
         [--runs 5]
 
-`--run` simulates 5 s with fmpy (20 N.m on joint 2 from 2.0 s to 2.5 s through `tau_ext[2]`), and
-times it against chain.run on the same experiment (`--runs` runs of each, median).
+`--run` simulates 5 s with fmpy (20 N.m on joint 2 from 2.0 s to 2.5 s through `tau_ext[2]`) at
+1 ms steps and in three steps, checks the detection and the residuals against chain.run on the
+same experiment, and times all three (`--runs` interleaved runs of each, median wall and CPU
+time).
 """
 
 import argparse
