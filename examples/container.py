@@ -32,6 +32,7 @@ import os
 import statistics
 import tempfile
 import time
+import xml.etree.ElementTree as ET
 import zipfile
 from pathlib import Path
 
@@ -98,9 +99,10 @@ def start_state():
 
 
 def build(path):
-    """Write the container to `path` from the FMUs in fmu/; its JSON description and the
-    toolbox's licence (BSD-2-Clause, which covers the container's own library) go into the
-    container's documentation/. Returns the plant's start state."""
+    """Write the container to `path` from the FMUs in fmu/, its model description completed
+    (model_description); its JSON description and the toolbox's licence (BSD-2-Clause, which
+    covers the container's own library) go into the container's documentation/. Returns the
+    plant's start state."""
     from fmu_manipulation_toolbox.assembly import Assembly
     logging.getLogger('fmu_manipulation_toolbox').setLevel(logging.WARNING)
     q0, qd0 = start_state()
@@ -109,10 +111,51 @@ def build(path):
         desc = Path(tmp) / (NAME + '.json')
         desc.write_text(json.dumps(description(q0, qd0), indent=2) + '\n')
         Assembly(desc, fmu_directory=Path(ROOT) / 'fmu').make_fmu(filename=path)
-    licence = importlib.metadata.distribution('fmu_manipulation_toolbox').read_text('licenses/LICENSE.txt')
-    with zipfile.ZipFile(path, 'a', zipfile.ZIP_DEFLATED) as zf:
-        zf.writestr('documentation/licenses/fmu_manipulation_toolbox.txt', licence)
+    with zipfile.ZipFile(path) as zf:
+        members = {i.filename: zf.read(i) for i in zf.infolist()}
+    members['modelDescription.xml'] = model_description(members['modelDescription.xml'])
+    members['documentation/licenses/fmu_manipulation_toolbox.txt'] = (
+        importlib.metadata.distribution('fmu_manipulation_toolbox').read_text('licenses/LICENSE.txt'))
+    with zipfile.ZipFile(path, 'w', zipfile.ZIP_DEFLATED) as zf:
+        for name, data in members.items():
+            zf.writestr(name, data)
     return q0, qd0
+
+
+def link_name(fmu, name):
+    """fmucontainer's name for the container variable of an FMU's output."""
+    return f'{Path(fmu).stem.lower()}.{name}'
+
+
+def model_description(xml):
+    """fmucontainer's modelDescription.xml, completed. Each Real variable gets the unit of the
+    FMU variable it stands for (an exposed input or output, or a link), and the container the
+    UnitDefinitions of the FMUs; `license` says what the archive holds instead of fmucontainer's
+    fixed "Proprietary", and the builder's login name is not kept as `author`."""
+    units, definitions = {}, {}
+    for fmu in FMUS:
+        with zipfile.ZipFile(os.path.join(ROOT, 'fmu', fmu)) as zf:
+            root = ET.fromstring(zf.read('modelDescription.xml'))
+        definitions.update({u.get('name'): u for u in root.iter('Unit')})
+        for v in root.iter('ScalarVariable'):
+            real = v.find('Real')
+            if real is not None and real.get('unit'):
+                units[link_name(fmu, v.get('name'))] = real.get('unit')
+    exposed = {n: link_name('UR10e.fmu', n) for n in INPUTS} | {n: link_name(fmu, n) for fmu, n in OUTPUTS}
+    root = ET.fromstring(xml)
+    used = set()
+    for v in root.iter('ScalarVariable'):
+        unit = units.get(exposed.get(v.get('name'), v.get('name')))
+        if unit:
+            v.find('Real').set('unit', unit)
+            used.add(unit)
+    unit_definitions = ET.Element('UnitDefinitions')
+    unit_definitions.extend(definitions[u] for u in sorted(used))
+    root.insert(list(root).index(root.find('CoSimulation')) + 1, unit_definitions)
+    root.set('license', 'MIT (the UR10e FMUs); BSD-2-Clause (the container library, fmu_manipulation_toolbox: '
+                        'documentation/licenses/fmu_manipulation_toolbox.txt)')
+    root.attrib.pop('author', None)
+    return ET.tostring(root, encoding='UTF-8', xml_declaration=True)
 
 
 def push(t, magnitude=MAGNITUDE):

@@ -34,6 +34,12 @@ def test_container_validates_with_the_experiments_interface(built):
     by_causality = {c: [v.name for v in md.modelVariables if v.causality == c] for c in ("input", "output")}
     assert by_causality["input"] == vec("tau_ext")
     assert by_causality["output"] == [n for _, n in container.OUTPUTS]
+    # fmucontainer writes no units: build() gives every Real variable its FMU variable's unit.
+    units = {v.name: v.unit for v in md.modelVariables if v.type == "Real" and v.name != "time"}
+    assert all(units.values()) and {u.name for u in md.unitDefinitions} == set(units.values())
+    assert [units[n] for n in ("tau_ext[2]", "q[1]", "qd[1]", "x", "quat.w", "r[2]", "tau[2]")] == [
+        "N.m", "rad", "rad/s", "m", "1", "N.m", "N.m"]
+    assert units["ur10e_ik.qdd[1]"] == "rad/s2"
     with zipfile.ZipFile(path) as zf:
         names = zf.namelist()
     assert f"binaries/linux64/{container.NAME}.so" in names
