@@ -92,6 +92,7 @@ def unused_outputs():
 
 
 def start_state():
+    """The plant's start state on the default circle (chain.start_state)."""
     traj, ik, q0, qd0 = chain.start_state(Setup())
     traj.close()
     ik.close()
@@ -123,7 +124,7 @@ def build(path):
 
 
 def link_name(fmu, name):
-    """fmucontainer's name for the container variable of an FMU's output."""
+    """fmucontainer's name for a variable of an embedded FMU (a link's variable in the container)."""
     return f'{Path(fmu).stem.lower()}.{name}'
 
 
