@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from fmpy import read_model_description
+from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "examples"))
@@ -71,6 +71,20 @@ def test_container_detects_the_push_like_the_chain(built):
     # its step to t_k + h, so the container's row k is the chain's row k + 1.
     assert np.array_equal(res["r"][:-1], ref["r_builtin"][1:])
     assert np.array_equal(res["q"][:-1], ref["q"][1:])
+
+
+def test_simulate_fmu_runs_the_container_with_the_push_as_an_input_signal(built):
+    """fmpy's own master, as the README shows it: the same residual and alarm as container.run."""
+    path, _, _ = built
+    push = np.array([(0, 0), (2.0, 0), (2.0, 20), (2.5, 20), (2.5, 0), (STOP, 0)],
+                    dtype=[("time", float), ("tau_ext[2]", float)])
+    res = simulate_fmu(str(path), stop_time=STOP, step_size=1e-3, output_interval=1e-3, input=push,
+                       output=["r[2]", "collision", "collision_joint"])
+    loop = container.run(path, STOP)
+    t_alarm, joint = container.first_alarm(res["time"], res["collision"], res["collision_joint"])
+    t_loop, joint_loop = container.first_alarm(loop["t"], loop["collision"], loop["collision_joint"])
+    assert abs(t_alarm - t_loop) < 1e-9 and joint == joint_loop == container.JOINT
+    assert np.array_equal(res["r[2]"][1:], loop["r"][:, 1])  # simulate_fmu's first row is t = 0
 
 
 def test_container_without_the_push_never_alarms(built):
