@@ -14,8 +14,11 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 gcc -O1 -g -Wall -Wextra -Werror -o "$work/driver" tests/memcheck/driver.c -ldl
 total_start=$SECONDS
-for fmu in fmu/*.fmu; do
-  id=$(basename "$fmu" .fmu)
+# The crate's FMUs, those with a committed modelDescription/ (fmu/ may also hold products built
+# from them, such as the container of examples/container.py).
+for md in modelDescription/*.xml; do
+  id=$(basename "$md" .xml)
+  fmu="fmu/$id.fmu"
   mkdir -p "$work/$id"
   unzip -q -o "$fmu" modelDescription.xml "binaries/linux64/$id.so" -d "$work/$id"
   # GUID and value-reference lists ("-" for an empty list) from the model description.

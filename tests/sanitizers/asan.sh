@@ -26,8 +26,8 @@ lib="$dir/$target/release/libur10e_fmu.so"
 nm -D --undefined-only "$lib" | grep -q __asan_ || { echo "asan: $lib is not instrumented" >&2; exit 1; }
 libs="$dir/fmu-libs"
 rm -rf "$libs" && mkdir -p "$libs"
-for fmu in fmu/*.fmu; do
-  cp "$lib" "$libs/$(basename "$fmu" .fmu).so"
+for md in modelDescription/*.xml; do  # the crate's FMUs (not the container of examples/container.py)
+  cp "$lib" "$libs/$(basename "$md" .xml).so"
 done
 build=$((SECONDS - start))
 export UR10E_FMU_LIB_DIR="$PWD/$libs"
