@@ -1,11 +1,14 @@
 //! Kinetic and potential energy. Potential energy is `-sum m_i g . c_i` (zero at base height).
 
-use super::DynModel;
+use super::{Bodies, DynModel};
 use nalgebra::Vector6;
 
 /// `1/2 sum_i V_i . (I_i V_i)` = `1/2 qd^T M qd`.
 pub fn kinetic(model: &DynModel, q: &Vector6<f64>, qd: &Vector6<f64>) -> f64 {
-    let b = model.bodies(q);
+    kinetic_of(&model.bodies(q), qd)
+}
+
+fn kinetic_of(b: &Bodies, qd: &Vector6<f64>) -> f64 {
     let v = b.velocities(qd);
     (0..6)
         .map(|j| 0.5 * v[j].dot(&b.inertia[j].apply(&v[j])))
@@ -14,14 +17,23 @@ pub fn kinetic(model: &DynModel, q: &Vector6<f64>, qd: &Vector6<f64>) -> f64 {
 
 /// `-sum_i m_i g . c_i` over the links and the payload.
 pub fn potential(model: &DynModel, q: &Vector6<f64>) -> f64 {
-    let b = model.bodies(q);
+    potential_of(model, &model.bodies(q))
+}
+
+fn potential_of(model: &DynModel, b: &Bodies) -> f64 {
     (0..6)
         .map(|j| -b.mass[j] * model.gravity.dot(&b.com[j]))
         .sum()
 }
 
 pub fn total(model: &DynModel, q: &Vector6<f64>, qd: &Vector6<f64>) -> f64 {
-    kinetic(model, q, qd) + potential(model, q)
+    total_of(model, &model.bodies(q), qd)
+}
+
+/// [`total`] with the bodies at `q` already at hand (the same bits; [`total`] itself builds them
+/// once for both terms, about 3400 instructions less than one each).
+pub fn total_of(model: &DynModel, b: &Bodies, qd: &Vector6<f64>) -> f64 {
+    kinetic_of(b, qd) + potential_of(model, b)
 }
 
 #[cfg(test)]
