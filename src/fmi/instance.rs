@@ -307,8 +307,74 @@ pub fn time_tolerance(t: f64) -> f64 {
     1e-9 * t.abs().max(1.0)
 }
 
+/// What a get or set checks of one variable, packed (32 bytes in one array instead of the
+/// 200-byte [`VarDecl`] with its strings), with a fast path for the common case. Measured
+/// (callgrind) on a UR10e_Dynamics step, together with the counts below and the handle cache of
+/// [`super::handles`]: fmi2SetReal of the 12 inputs 2150 -> 760 instructions, fmi2GetReal of
+/// the 19 Real outputs 1900 -> 740 besides the outputs' maths.
+#[derive(Clone, Copy, Debug)]
+struct Access {
+    ty: VarType,
+    parameter: bool,
+    /// The phases in which the master may set it (bit `1 << phase`; see [`settable_in`]).
+    settable: u16,
+    /// A Real in `[lo, hi]` (its declared range within [`MAX_MAGNITUDE`]) passes
+    /// [`check_value`] (NaN fails the comparison).
+    lo: f64,
+    hi: f64,
+}
+
+impl Access {
+    fn of(v: &VarDecl) -> Access {
+        let phases = [
+            Phase::Instantiated,
+            Phase::InitializationMode,
+            Phase::StepComplete,
+            Phase::EventMode,
+            Phase::ContinuousTimeMode,
+        ];
+        Access {
+            ty: v.ty,
+            parameter: v.causality == Causality::Parameter,
+            settable: phases
+                .iter()
+                .filter(|&&p| settable_in(v, p))
+                .fold(0, |bits, &p| bits | 1 << p as u16),
+            lo: v.min.unwrap_or(f64::NEG_INFINITY).max(-MAX_MAGNITUDE),
+            hi: v.max.unwrap_or(f64::INFINITY).min(MAX_MAGNITUDE),
+        }
+    }
+
+    /// Whether `x` may be set in `phase` without a closer look: then [`Instance::check_set`]
+    /// would accept it too (else it decides, and words the refusal).
+    #[inline]
+    fn accepts_at_once(&self, phase: Phase, x: f64) -> bool {
+        self.settable & (1 << phase as u16) != 0
+            && self.ty == VarType::Real
+            && x >= self.lo
+            && x <= self.hi
+    }
+}
+
+/// Whether the master may set `v` in `phase` (FMI 2.0, tables of sections 3.2.3 and 4.2.4).
+fn settable_in(v: &VarDecl, phase: Phase) -> bool {
+    match phase {
+        Phase::Instantiated | Phase::InitializationMode => v.settable_in_init(),
+        Phase::StepComplete | Phase::EventMode => v.settable_in_step(),
+        Phase::ContinuousTimeMode => {
+            v.causality == Causality::Input && v.variability == Variability::Continuous
+        }
+        _ => false,
+    }
+}
+
 pub struct Instance<M: Model> {
     info: &'static ModelInfo,
+    /// [`Access`] of every variable, by value reference.
+    access: Box<[Access]>,
+    /// The number of variables of each [`VarType`] (the `nvr` bound of every get and set; counted
+    /// once instead of over the declarations at every call: 450 instructions per call).
+    counts: [usize; 3],
     log: Logger,
     interface: Interface,
     phase: Phase,
@@ -354,8 +420,14 @@ impl<M: Model> Instance<M> {
         let info = M::info();
         let values = Values(info.start_values());
         let model = Self::new_model(interface, &values);
+        let mut counts = [0; 3];
+        for v in &info.variables {
+            counts[v.ty as usize] += 1;
+        }
         Instance {
             info,
+            access: info.variables.iter().map(Access::of).collect(),
+            counts,
             log,
             interface,
             phase: Phase::Instantiated,
@@ -414,36 +486,26 @@ impl<M: Model> Instance<M> {
         self.dirty = false;
     }
 
-    fn var_for(
-        &mut self,
-        function: &str,
-        vr: u32,
-        ty: VarType,
-    ) -> Result<&'static VarDecl, fmi2Status> {
-        match self.info.var(vr) {
-            Some(v) if v.ty == ty => Ok(v),
-            _ => {
-                let msg = format!(
-                    "{function}: value reference {vr} is not a {} variable of {}.",
-                    ty.xml_name(),
-                    self.info.identifier
-                );
-                Err(self.fail(&msg))
-            }
-        }
+    /// The [`Access`] of `vr`, if it is a variable of type `ty`.
+    #[inline]
+    fn access_of(&self, vr: u32, ty: VarType) -> Option<&Access> {
+        self.access.get(vr as usize).filter(|a| a.ty == ty)
+    }
+
+    /// Refuse `vr`, which is no variable of type `ty` (logged, error state).
+    #[cold]
+    fn not_a_variable(&mut self, function: &str, vr: u32, ty: VarType) -> fmi2Status {
+        let msg = format!(
+            "{function}: value reference {vr} is not a {} variable of {}.",
+            ty.xml_name(),
+            self.info.identifier
+        );
+        self.fail(&msg)
     }
 
     /// Check one value against its declaration and the current state.
     fn check_set(&self, function: &str, v: &VarDecl, x: f64) -> Result<(), String> {
-        let allowed = match self.phase {
-            Phase::Instantiated | Phase::InitializationMode => v.settable_in_init(),
-            Phase::StepComplete | Phase::EventMode => v.settable_in_step(),
-            Phase::ContinuousTimeMode => {
-                v.causality == Causality::Input && v.variability == Variability::Continuous
-            }
-            _ => false,
-        };
-        if !allowed {
+        if !settable_in(v, self.phase) {
             let what = match v.causality {
                 Causality::Output => "an output".to_string(),
                 Causality::Parameter => format!("a {} parameter", v.variability.xml_name()),
@@ -700,10 +762,8 @@ impl<M: Model> Slave for Instance<M> {
             return s;
         }
         let ty = out.ty();
-        for &vr in vrs {
-            if let Err(s) = self.var_for(function, vr, ty) {
-                return s;
-            }
+        if let Some(&vr) = vrs.iter().find(|&&vr| self.access_of(vr, ty).is_none()) {
+            return self.not_a_variable(function, vr, ty);
         }
         self.refresh();
         if ty == VarType::Real {
@@ -741,14 +801,17 @@ impl<M: Model> Slave for Instance<M> {
         // `tunable`: some parameter is set (tunable, or fixed before initialization).
         let mut tunable = false;
         for (i, &vr) in vrs.iter().enumerate() {
-            let v = match self.var_for(function, vr, ty) {
-                Ok(v) => v,
-                Err(s) => return s,
+            let Some(a) = self.access_of(vr, ty) else {
+                return self.not_a_variable(function, vr, ty);
             };
-            if let Err(msg) = self.check_set(function, v, value(i)) {
-                return self.fail(&msg);
+            let x = value(i);
+            if !a.accepts_at_once(self.phase, x) {
+                let v = &self.info.variables[vr as usize];
+                if let Err(msg) = self.check_set(function, v, x) {
+                    return self.fail(&msg);
+                }
             }
-            tunable |= v.causality == Causality::Parameter;
+            tunable |= a.parameter;
         }
         if tunable {
             // A parameter combination the model cannot work with is refused as a whole.
@@ -818,7 +881,7 @@ impl<M: Model> Slave for Instance<M> {
     }
 
     fn variable_count(&self, ty: VarType) -> usize {
-        self.info.variables.iter().filter(|v| v.ty == ty).count()
+        self.counts[ty as usize]
     }
 
     fn serialized_size(&self) -> usize {
