@@ -17,7 +17,9 @@
 //! live object names that object. That is a master's use of a freed handle, which FMI forbids;
 //! here it can only reach a valid object of these FMUs, never freed memory.
 
+use std::cell::Cell;
 use std::collections::{BTreeMap, BTreeSet};
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Mutex, MutexGuard};
 
 struct Live {
@@ -37,12 +39,37 @@ fn live() -> MutexGuard<'static, Live> {
     LIVE.lock().unwrap_or_else(|p| p.into_inner())
 }
 
+/// How many components have left the table (counted under its lock, after each removal).
+static REMOVALS: AtomicU64 = AtomicU64::new(0);
+
+thread_local! {
+    /// The component this thread last found live in the table, with [`REMOVALS`] as it was
+    /// then: while no component has left since, it is live still, and the table need not be
+    /// locked again. A master calling one instance step after step on one thread pays one
+    /// thread-local read and one atomic load per call instead of locking and unlocking the
+    /// mutex (two atomic read-modify-writes) and searching the table (measured: 177
+    /// instructions per call before, a few now).
+    static LAST_LIVE: Cell<(usize, u64)> = const { Cell::new((0, u64::MAX)) };
+}
+
 pub fn add_component(c: usize) {
     live().components.insert(c);
 }
 
 pub fn is_component(c: usize) -> bool {
-    c != 0 && live().components.contains(&c)
+    if c == 0 {
+        return false;
+    }
+    if LAST_LIVE.get() == (c, REMOVALS.load(Ordering::Acquire)) {
+        return true;
+    }
+    let l = live();
+    let found = l.components.contains(&c);
+    if found {
+        // Under the lock: no removal can slip between the search and this count.
+        LAST_LIVE.set((c, REMOVALS.load(Ordering::Relaxed)));
+    }
+    found
 }
 
 /// Forget the component; returns the states it still owned (now no longer live), for the caller
@@ -52,6 +79,8 @@ pub fn remove_component(c: usize) -> Vec<usize> {
     if !l.components.remove(&c) {
         return Vec::new();
     }
+    // Every thread's remembered live component is now suspect (see `LAST_LIVE`).
+    REMOVALS.fetch_add(1, Ordering::Release);
     let owned: Vec<usize> = l
         .states
         .iter()
