@@ -6,28 +6,61 @@
 //! IK -> computed torque -> UR10e, a 20 N.m push on joint 2 from 2.0 s to 2.5 s), recorded once
 //! in-process and replayed step by step, with the substeps per communication step.
 
-use criterion::{criterion_group, criterion_main, Criterion};
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use nalgebra::Vector6;
 use std::time::{Duration, Instant};
 use ur10e_fmu::fmi::exports::{fmi2FreeFMUstate, fmi2GetFMUstate, fmi2GetInteger, fmi2SetFMUstate};
 use ur10e_fmu::fmi::ffi::{fmi2FMUstate, fmi2Status};
 use ur10e_fmu::models::all_infos;
+use ur10e_fmu::models::common::home;
+use ur10e_fmu::robot::dynamics::energy;
+use ur10e_fmu::robot::dynamics::forward::DynTerms;
+use ur10e_fmu::robot::dynamics::integrator::{advance, State};
+use ur10e_fmu::robot::dynamics::DynModel;
 
 #[path = "../tests/inproc/mod.rs"]
 mod inproc;
 use inproc::experiment::{info, record_experiment, H};
 use inproc::Session;
 
+/// Steps of one timed run: the first second of the motion, started again from the state after
+/// initialization (restored untimed), so that the FMU steps and the bare maths below go through
+/// the same states however many iterations criterion asks for.
+const RUN: u64 = 1000;
+
+/// Time `iters` calls of `step`, in runs of [`RUN`] after an untimed `restart` each.
+fn timed_runs(iters: u64, mut restart: impl FnMut(), mut step: impl FnMut()) -> Duration {
+    let mut took = Duration::ZERO;
+    let mut left = iters;
+    while left > 0 {
+        restart();
+        let n = left.min(RUN);
+        let clock = Instant::now();
+        for _ in 0..n {
+            step();
+        }
+        took += clock.elapsed();
+        left -= n;
+    }
+    took
+}
+
 fn bench(c: &mut Criterion) {
     for info in all_infos() {
-        // The plants hold zero torque here: a free fall that turns into a fast tumble, whose
-        // cost under the error control grows with the speed; timed with solver 1 (one RK4
-        // substep, the figure of before), solver 0 is timed on the experiment below.
+        // The plants hold zero torque here: a free fall from the home pose; timed with solver 1
+        // (one RK4 substep), solver 0 is timed on the experiment below.
         let plant = info.variables.iter().any(|v| v.name == "solver");
         let mut f = if plant {
             Session::start_with(info, None, &[], &[("solver", 1)])
         } else {
             Session::start(info)
         };
+        let mut start: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(
+            unsafe { fmi2GetFMUstate(f.c, &mut start) },
+            fmi2Status::fmi2OK
+        );
+        let c_ = f.c;
         c.bench_function(
             &format!(
                 "{} step (set inputs, doStep 1 ms, get outputs){}",
@@ -35,14 +68,62 @@ fn bench(c: &mut Criterion) {
                 if plant { ", solver 1" } else { "" }
             ),
             |b| {
-                b.iter(|| {
-                    f.set_start_inputs();
-                    assert_eq!(f.step(1e-3), fmi2Status::fmi2OK);
-                    f.get_outputs();
+                b.iter_custom(|iters| {
+                    let t = std::cell::Cell::new(0.0);
+                    timed_runs(
+                        iters,
+                        || {
+                            assert_eq!(unsafe { fmi2SetFMUstate(c_, start) }, fmi2Status::fmi2OK);
+                            t.set(0.0);
+                        },
+                        || {
+                            f.t = t.get();
+                            f.set_start_inputs();
+                            assert_eq!(f.step(1e-3), fmi2Status::fmi2OK);
+                            f.get_outputs();
+                            t.set(f.t);
+                        },
+                    )
                 })
             },
         );
+        assert_eq!(
+            unsafe { fmi2FreeFMUstate(f.c, &mut start) },
+            fmi2Status::fmi2OK
+        );
     }
+}
+
+/// What the step of UR10e_Dynamics (solver 1) above must compute, without the FMI layer: one
+/// RK4 substep of 1 ms, then `qdd` and `energy` at its end (the outputs it returns; `q`, `qd`
+/// are the state), on the same free fall from the home pose in the same runs. The step's time
+/// minus this is the FMI layer's overhead.
+fn maths(c: &mut Criterion) {
+    let model = DynModel::ur10e();
+    let tau = Vector6::zeros();
+    let home = State {
+        q: Vector6::from_column_slice(&home()),
+        qd: Vector6::zeros(),
+    };
+    c.bench_function(
+        "UR10e_Dynamics maths of one step, no FMI (RK4 substep, qdd and energy)",
+        |b| {
+            b.iter_custom(|iters| {
+                let s = std::cell::Cell::new(home);
+                timed_runs(
+                    iters,
+                    || s.set(home),
+                    || {
+                        let next = advance(&model, black_box(&s.get()), &tau, 1e-3, 1e-3).unwrap();
+                        let b = model.bodies(&next.q);
+                        let qdd = DynTerms::new(&model, &b, &next.qd).acceleration(&tau);
+                        black_box((qdd, energy::total_of(&model, &b, &next.qd)));
+                        s.set(next);
+                    },
+                )
+            })
+        },
+    );
 }
 
 fn solver_steps(f: &Session) -> i32 {
@@ -113,5 +194,5 @@ fn experiment(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, bench, experiment);
+criterion_group!(benches, bench, maths, experiment);
 criterion_main!(benches);
