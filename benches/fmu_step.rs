@@ -6,17 +6,11 @@
 //! IK -> computed torque -> UR10e, a 20 N.m push on joint 2 from 2.0 s to 2.5 s), recorded once
 //! in-process and replayed step by step, with the substeps per communication step.
 
-use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use nalgebra::Vector6;
+use criterion::{criterion_group, criterion_main, Criterion};
 use std::time::{Duration, Instant};
 use ur10e_fmu::fmi::exports::{fmi2FreeFMUstate, fmi2GetFMUstate, fmi2GetInteger, fmi2SetFMUstate};
 use ur10e_fmu::fmi::ffi::{fmi2FMUstate, fmi2Status};
 use ur10e_fmu::models::all_infos;
-use ur10e_fmu::models::common::home;
-use ur10e_fmu::robot::dynamics::energy;
-use ur10e_fmu::robot::dynamics::forward::DynTerms;
-use ur10e_fmu::robot::dynamics::integrator::{advance, State};
-use ur10e_fmu::robot::dynamics::DynModel;
 
 #[path = "../tests/inproc/mod.rs"]
 mod inproc;
@@ -24,8 +18,9 @@ use inproc::experiment::{info, record_experiment, H};
 use inproc::Session;
 
 /// Steps of one timed run: the first second of the motion, started again from the state after
-/// initialization (restored untimed), so that the FMU steps and the bare maths below go through
-/// the same states however many iterations criterion asks for.
+/// initialization (restored untimed), so that every figure is of the same states however many
+/// iterations criterion asks for (as `examples/step_profile.rs`, which also times the bare
+/// maths of a UR10e_Dynamics step on them).
 const RUN: u64 = 1000;
 
 /// Time `iters` calls of `step`, in runs of [`RUN`] after an untimed `restart` each.
@@ -92,38 +87,6 @@ fn bench(c: &mut Criterion) {
             fmi2Status::fmi2OK
         );
     }
-}
-
-/// What the step of UR10e_Dynamics (solver 1) above must compute, without the FMI layer: one
-/// RK4 substep of 1 ms, then `qdd` and `energy` at its end (the outputs it returns; `q`, `qd`
-/// are the state), on the same free fall from the home pose in the same runs. The step's time
-/// minus this is the FMI layer's overhead.
-fn maths(c: &mut Criterion) {
-    let model = DynModel::ur10e();
-    let tau = Vector6::zeros();
-    let home = State {
-        q: Vector6::from_column_slice(&home()),
-        qd: Vector6::zeros(),
-    };
-    c.bench_function(
-        "UR10e_Dynamics maths of one step, no FMI (RK4 substep, qdd and energy)",
-        |b| {
-            b.iter_custom(|iters| {
-                let s = std::cell::Cell::new(home);
-                timed_runs(
-                    iters,
-                    || s.set(home),
-                    || {
-                        let next = advance(&model, black_box(&s.get()), &tau, 1e-3, 1e-3).unwrap();
-                        let b = model.bodies(&next.q);
-                        let qdd = DynTerms::new(&model, &b, &next.qd).acceleration(&tau);
-                        black_box((qdd, energy::total_of(&model, &b, &next.qd)));
-                        s.set(next);
-                    },
-                )
-            })
-        },
-    );
 }
 
 fn solver_steps(f: &Session) -> i32 {
@@ -194,5 +157,5 @@ fn experiment(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, bench, maths, experiment);
+criterion_group!(benches, bench, experiment);
 criterion_main!(benches);
