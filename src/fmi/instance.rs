@@ -1141,3 +1141,68 @@ impl<M: Model> Slave for Instance<M> {
         (OK, info)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::models::all_infos;
+
+    /// The fast path of a set accepts exactly what the full check accepts, for every variable of
+    /// every model in every state a set may reach, at the ends of its range and beyond them.
+    #[test]
+    fn fast_path_of_set_agrees_with_the_full_check() {
+        let phases = [
+            Phase::Instantiated,
+            Phase::InitializationMode,
+            Phase::StepComplete,
+            Phase::EventMode,
+            Phase::ContinuousTimeMode,
+            Phase::StepFailed,
+            Phase::Terminated,
+            Phase::Error,
+        ];
+        let mut fast = 0;
+        for info in all_infos() {
+            for v in &info.variables {
+                let a = Access::of(v);
+                let mut xs = vec![
+                    0.0,
+                    1.0,
+                    0.5,
+                    -1.0,
+                    MAX_MAGNITUDE,
+                    -MAX_MAGNITUDE,
+                    MAX_MAGNITUDE * (1.0 + f64::EPSILON),
+                    -MAX_MAGNITUDE * (1.0 + f64::EPSILON),
+                    f64::NAN,
+                    f64::INFINITY,
+                    f64::NEG_INFINITY,
+                ];
+                for end in [v.min, v.max].into_iter().flatten() {
+                    xs.extend([end, end.next_up(), end.next_down()]);
+                }
+                for &p in &phases {
+                    for &x in &xs {
+                        let full = settable_in(v, p) && check_value(v, x).is_ok();
+                        let at_once = a.accepts_at_once(p, x);
+                        assert!(
+                            !at_once || full,
+                            "{} {} = {x} in {p:?}",
+                            info.identifier,
+                            v.name
+                        );
+                        if v.ty == VarType::Real {
+                            assert_eq!(
+                                at_once, full,
+                                "{} {} = {x} in {p:?}",
+                                info.identifier, v.name
+                            );
+                        }
+                        fast += at_once as usize;
+                    }
+                }
+            }
+        }
+        assert!(fast > 1000);
+    }
+}
