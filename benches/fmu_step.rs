@@ -17,17 +17,45 @@ mod inproc;
 use inproc::experiment::{info, record_experiment, H};
 use inproc::Session;
 
+/// Steps of one timed run: the first second of the motion, started again from the state after
+/// initialization (restored untimed), so that every figure is of the same states however many
+/// iterations criterion asks for (as `examples/step_profile.rs`, which also times the bare
+/// maths of a UR10e_Dynamics step on them).
+const RUN: u64 = 1000;
+
+/// Time `iters` calls of `step`, in runs of [`RUN`] after an untimed `restart` each.
+fn timed_runs(iters: u64, mut restart: impl FnMut(), mut step: impl FnMut()) -> Duration {
+    let mut took = Duration::ZERO;
+    let mut left = iters;
+    while left > 0 {
+        restart();
+        let n = left.min(RUN);
+        let clock = Instant::now();
+        for _ in 0..n {
+            step();
+        }
+        took += clock.elapsed();
+        left -= n;
+    }
+    took
+}
+
 fn bench(c: &mut Criterion) {
     for info in all_infos() {
-        // The plants hold zero torque here: a free fall that turns into a fast tumble, whose
-        // cost under the error control grows with the speed; timed with solver 1 (one RK4
-        // substep, the figure of before), solver 0 is timed on the experiment below.
+        // The plants hold zero torque here: a free fall from the home pose; timed with solver 1
+        // (one RK4 substep), solver 0 is timed on the experiment below.
         let plant = info.variables.iter().any(|v| v.name == "solver");
         let mut f = if plant {
             Session::start_with(info, None, &[], &[("solver", 1)])
         } else {
             Session::start(info)
         };
+        let mut start: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(
+            unsafe { fmi2GetFMUstate(f.c, &mut start) },
+            fmi2Status::fmi2OK
+        );
+        let c_ = f.c;
         c.bench_function(
             &format!(
                 "{} step (set inputs, doStep 1 ms, get outputs){}",
@@ -35,12 +63,28 @@ fn bench(c: &mut Criterion) {
                 if plant { ", solver 1" } else { "" }
             ),
             |b| {
-                b.iter(|| {
-                    f.set_start_inputs();
-                    assert_eq!(f.step(1e-3), fmi2Status::fmi2OK);
-                    f.get_outputs();
+                b.iter_custom(|iters| {
+                    let t = std::cell::Cell::new(0.0);
+                    timed_runs(
+                        iters,
+                        || {
+                            assert_eq!(unsafe { fmi2SetFMUstate(c_, start) }, fmi2Status::fmi2OK);
+                            t.set(0.0);
+                        },
+                        || {
+                            f.t = t.get();
+                            f.set_start_inputs();
+                            assert_eq!(f.step(1e-3), fmi2Status::fmi2OK);
+                            f.get_outputs();
+                            t.set(f.t);
+                        },
+                    )
                 })
             },
+        );
+        assert_eq!(
+            unsafe { fmi2FreeFMUstate(f.c, &mut start) },
+            fmi2Status::fmi2OK
         );
     }
 }
