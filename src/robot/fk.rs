@@ -99,11 +99,11 @@ pub struct JointTrig {
 impl JointTrig {
     #[inline]
     pub fn new(dh: &DhTable, q: &Vector6<f64>) -> Self {
-        // Speed: the six angles in one branch-free call (`math::sin_cos6`, the bits of six
+        // Speed: the six angles in one branch-free call (`math::sin_cos_n`, the bits of six
         // `math::sin_cos`), which saves the mispredicted branches of six scalar calls on
         // random angles.
         let angles: [f64; 6] = std::array::from_fn(|i| q[i] + dh.rows[i].offset);
-        let (s, c) = math::sin_cos6(&angles);
+        let (s, c) = math::sin_cos_n(&angles);
         JointTrig { s, c }
     }
 }

@@ -187,10 +187,11 @@ pub fn distinct(a: &Vector6<f64>, b: &Vector6<f64>) -> bool {
 /// `distinct` exactly, without its remainder.
 #[inline]
 fn distinct_wrapped(a: &Vector6<f64>, b: &Vector6<f64>) -> bool {
-    (0..6).any(|j| {
+    // (All six joints without an early exit: the exit's branches mispredicted ~6 times per solve.)
+    (0..6).fold(false, |any, j| {
         let d = (a[j] - b[j]).abs();
-        let m = if d > PI { TAU - d } else { d };
-        m > DISTINCT
+        let m = math::select(d > PI, TAU - d, d);
+        any | (m > DISTINCT)
     })
 }
 
@@ -466,14 +467,9 @@ fn unit_pair(y: f64, x: f64) -> SinCos {
 /// rounding; exactly for `|x| <= 2 pi`).
 #[inline]
 fn wrap_sum(x: f64) -> f64 {
-    let y = if x > PI {
-        x - TAU
-    } else if x <= -PI {
-        x + TAU
-    } else {
-        return x;
-    };
-    if y > -PI && y <= PI {
+    // (Selects, not branches: the sign of a random sum mispredicted 4 branches per solve.)
+    let y = math::select(x > PI, x - TAU, math::select(x <= -PI, x + TAU, x));
+    if (y > -PI) & (y <= PI) {
         y
     } else {
         wrap_angle(x)
@@ -666,6 +662,12 @@ pub fn solve(dh: &DhTable, target: &Frame, tool: &Frame, reference: &Vector6<f64
     let z6: Vector3<f64> = flange.rot.column(2).into_owned();
     let p5 = flange.pos - z6 * d6;
 
+    // Speed: every atan2 of steps 1-5 takes arguments formed algebraically (the sines and
+    // cosines the later steps need are `unit_pair`s, never functions of an angle), so the twenty
+    // of them run in two branch-free batches, `math::atan2_n` (the bits of `math::atan2`): one
+    // for steps 1-4 of both shoulder bits, one for step 5 of every branch. Twenty scalar calls
+    // mispredicted about 30 branches per solve on random targets.
+
     // Step 1: the shoulder angle.
     let rho = (p5.x * p5.x + p5.y * p5.y).sqrt();
     // rho^2 - d4^2; the finiteness test also rejects non-finite targets (NaN propagates here).
@@ -673,152 +675,193 @@ pub fn solve(dh: &DhTable, target: &Frame, tool: &Frame, reference: &Vector6<f64
     if !gap.is_finite() || rho - d4.abs() < -CLAMP_MARGIN {
         return IkSolutions::empty();
     }
-    let phi = math::atan2(p5.y, p5.x);
     let root = gap.max(0.0).sqrt();
-    let alpha = math::atan2(root, d4); // acos(d4 / rho)
+    // atan2 lanes: phi = atan2(p5y, p5x), alpha = atan2(root, d4) = acos(d4 / rho), then per
+    // shoulder bit s the lanes 2 + 3 s.. of q5, q6, q234.
+    let (mut ys, mut xs) = ([0.0; 8], [0.0; 8]);
+    (ys[0], xs[0]) = (p5.y, p5.x);
+    (ys[1], xs[1]) = (root, d4);
 
     // q1 - pi/2 = phi +- alpha: s1 = cos(phi +- alpha), c1 = -sin(phi +- alpha), with
     // (cos, sin) phi = (p5x, p5y) / rho and (cos, sin) alpha = (d4, root) / |(d4, root)|.
     let scale = 1.0 / (rho * (d4 * d4 + root * root).sqrt());
-
-    // Planar two-link constants (step 5).
-    let arm = Arm::new(dh);
-    let (two_a2a3, sum, diff) = (arm.two_a2a3, arm.sum, arm.diff);
-    // The TCP offset in the flange frame, for the position residual.
-    let tool_pos = tool.pos;
+    let mut t1 = [(0.0, 0.0); 2];
+    let mut c5_target = [0.0; 2];
+    // Per shoulder bit: the sines and cosines of q5, q6, q234 (w = 0).
+    let mut twist = [[(0.0, 0.0); 3]; 2];
+    let mut singular = [false; 2];
     for s in 0..2 {
         let sign = if s == 0 { 1.0 } else { -1.0 };
-        let q1 = wrap_sum(phi + FRAC_PI_2 + sign * alpha);
         let s1 = (p5.x * d4 - sign * p5.y * root) * scale;
         let c1 = -(p5.y * d4 + sign * p5.x * root) * scale;
+        t1[s] = (s1, c1);
         let x1 = Vector3::new(c1, s1, 0.0);
         let z1 = Vector3::new(s1, -c1, 0.0);
 
         // Step 2: the wrist-2 angle, from the target's z axis.
-        let c5_target = z6.dot(&z1);
+        let c5 = z6.dot(&z1);
         let z6x1 = z6.dot(&x1);
         let s5_mag = (z6x1 * z6x1 + z6.z * z6.z).sqrt();
-        let singular = s5_mag < WRIST_SINGULAR;
+        singular[s] = s5_mag < WRIST_SINGULAR;
+        c5_target[s] = c5;
+        // Step 3: joint 6.
+        let (y, x) = (-y6.dot(&z1), x6.dot(&z1));
+        let (s6, c6) = unit_pair(y, x);
+        // Step 4: q234 from y5 = -z4.
+        let v = x6 * s6 + y6 * c6;
+        let (y4, x4) = (-v.dot(&x1), v.z);
+        let k = 2 + 3 * s;
+        (ys[k], xs[k]) = (s5_mag, c5);
+        (ys[k + 1], xs[k + 1]) = (y, x);
+        (ys[k + 2], xs[k + 2]) = (y4, x4);
+        twist[s] = [unit_pair(s5_mag, c5), (s6, c6), unit_pair(y4, x4)];
+    }
+    let angles = math::atan2_n(&ys, &xs);
+    let (phi, alpha) = (angles[0], angles[1]);
 
-        // Steps 2-4 for both wrist bits (the w = 1 twin: q5 negated, q6 and q234 a half turn
-        // further, their sines and cosines negated).
-        let mut wrists: [Option<WristSolution>; 2] = [None; 2];
-        if singular {
+    // Planar two-link constants (step 5).
+    let arm = Arm::new(dh);
+    let (two_a2a3, sum, diff) = (arm.two_a2a3, arm.sum, arm.diff);
+
+    // Steps 2-4 for both wrist bits (the w = 1 twin: q5 negated, q6 and q234 a half turn
+    // further, their sines and cosines negated), at index 2 s + w.
+    let mut wrists: [Option<WristSolution>; 4] = [None; 4];
+    for s in 0..2 {
+        let (s1, c1) = t1[s];
+        if singular[s] {
             // Joint 6 free; w = 1 coincides with w = 0 (both would take the same value).
-            wrists[0] = singular_wrist(&arm, &flange, &x1, &p5, c5_target, reference[5]);
-        } else {
-            let q5 = math::atan2(s5_mag, c5_target); // in (0, pi)
-            let (s5, c5) = unit_pair(s5_mag, c5_target);
-            // Step 3: joint 6.
-            let (y, x) = (-y6.dot(&z1), x6.dot(&z1));
-            let q6 = wrap_atan2(math::atan2(y, x));
-            let (s6, c6) = unit_pair(y, x);
-            // Step 4: q234 from y5 = -z4.
-            let v = x6 * s6 + y6 * c6;
-            let (y, x) = (-v.dot(&x1), v.z);
-            let q234 = math::atan2(y, x);
-            let (s234, c234) = unit_pair(y, x);
-            wrists[0] = Some(WristSolution {
-                q5,
-                q6,
-                q234,
-                t5: (s5, c5),
-                t6: (s6, c6),
-                t234: (s234, c234),
-            });
-            wrists[1] = Some(WristSolution {
-                q5: -q5,
-                q6: half_turn(q6),
-                q234: half_turn(q234),
-                t5: (-s5, c5),
-                t6: (-s6, -c6),
-                t234: (-s234, -c234),
-            });
+            let x1 = Vector3::new(c1, s1, 0.0);
+            wrists[2 * s] = singular_wrist(&arm, &flange, &x1, &p5, c5_target[s], reference[5]);
+            continue;
         }
+        let [a5, a6, a234] = [angles[2 + 3 * s], angles[3 + 3 * s], angles[4 + 3 * s]];
+        let [(s5, c5), (s6, c6), (s234, c234)] = twist[s];
+        let (q5, q6) = (a5, wrap_atan2(a6)); // q5 in (0, pi)
+        wrists[2 * s] = Some(WristSolution {
+            q5,
+            q6,
+            q234: a234,
+            t5: (s5, c5),
+            t6: (s6, c6),
+            t234: (s234, c234),
+        });
+        wrists[2 * s + 1] = Some(WristSolution {
+            q5: -q5,
+            q6: half_turn(q6),
+            q234: half_turn(a234),
+            t5: (-s5, c5),
+            t6: (-s6, -c6),
+            t234: (-s234, -c234),
+        });
+    }
 
-        for (w, wrist) in wrists.iter().enumerate() {
-            let Some(ws) = *wrist else { continue };
-            let (s234, c234) = ws.t234;
+    // Step 5: the planar two-link problem of each wrist solution k = 2 s + w. atan2 lanes: k for
+    // half of q3, 4 + 2 k + e for q2 (unused lanes keep a harmless pair).
+    let (mut ys, mut xs) = ([1.0; 12], [2.0; 12]);
+    // (sin q3 for e = 0, cos q3) of each wrist solution that the arm reaches.
+    let mut planar: [Option<(f64, f64)>; 4] = [None; 4];
+    for k in 0..4 {
+        let Some(ws) = wrists[k] else { continue };
+        let (s234, c234) = ws.t234;
+        let (s1, c1) = t1[k / 2];
+        let px = p5.dot(&Vector3::new(c1, s1, 0.0)) - d5 * s234;
+        let py = p5.z - d1 + d5 * c234;
+        let dist = (px * px + py * py).sqrt();
+        if dist.is_nan() || dist - sum > CLAMP_MARGIN || diff - dist > CLAMP_MARGIN {
+            continue;
+        }
+        let u = ((sum - dist) * (sum + dist) / two_a2a3).max(0.0); // 1 - c3
+        let wp = ((dist - diff) * (dist + diff) / two_a2a3).max(0.0); // 1 + c3
+        let (su, sw) = (u.sqrt(), wp.sqrt());
+        (ys[k], xs[k]) = (su, sw);
+        // cos q3 = (w' - u) / (w' + u), sin q3 = 2 sqrt(u w') / (w' + u) (for e = 0).
+        let inv = 1.0 / (u + wp);
+        let (s3_mag, c3) = (2.0 * su * sw * inv, (wp - u) * inv);
+        for e in 0..2 {
+            let s3 = if e == 0 { s3_mag } else { -s3_mag };
+            // q2 = atan2(py, px) - atan2(a3 s3, a2 + a3 c3), as one atan2.
+            let (ka, kb) = (a2 + a3 * c3, a3 * s3);
+            let l = 4 + 2 * k + e;
+            (ys[l], xs[l]) = (py * ka - px * kb, px * ka + py * kb);
+        }
+        planar[k] = Some((s3_mag, c3));
+    }
+    let angles = math::atan2_n(&ys, &xs);
 
-            // Step 5: planar two-link.
-            let px = p5.dot(&x1) - d5 * s234;
-            let py = p5.z - d1 + d5 * c234;
-            let dist = (px * px + py * py).sqrt();
-            if dist.is_nan() || dist - sum > CLAMP_MARGIN || diff - dist > CLAMP_MARGIN {
-                continue;
-            }
-            let u = ((sum - dist) * (sum + dist) / two_a2a3).max(0.0); // 1 - c3
-            let wp = ((dist - diff) * (dist + diff) / two_a2a3).max(0.0); // 1 + c3
-            let (su, sw) = (u.sqrt(), wp.sqrt());
-            let half = math::atan2(su, sw);
-            // cos q3 = (w' - u) / (w' + u), sin q3 = 2 sqrt(u w') / (w' + u) (for e = 0).
-            let inv = 1.0 / (u + wp);
-            let (s3_mag, c3) = (2.0 * su * sw * inv, (wp - u) * inv);
+    // The TCP offset in the flange frame, for the position residual.
+    let tool_pos = tool.pos;
+    for k in 0..4 {
+        let (Some(ws), Some((s3_mag, c3))) = (wrists[k], planar[k]) else {
+            continue;
+        };
+        let (s, w) = (k / 2, k % 2);
+        let sign = if s == 0 { 1.0 } else { -1.0 };
+        let q1 = wrap_sum(phi + FRAC_PI_2 + sign * alpha);
+        let (s234, _) = ws.t234;
+        let half = angles[k];
 
-            // Step 6's closed-form FK: the parts shared by both elbow branches.
-            let wrist_fk = ur_wrist(dh, (s1, c1), ws.t234, ws.t5, ws.t6);
-            let (rot_s, rot_c) = rotation_gap(&wrist_fk.rot, &flange.rot);
-            // atan2(rot_s, rot_c) equals rot_s / rot_c to rounding wherever it is small.
-            let rot_err = if rot_c > 0.0 {
-                rot_s / rot_c
+        // Step 6's closed-form FK: the parts shared by both elbow branches.
+        let wrist_fk = ur_wrist(dh, t1[s], ws.t234, ws.t5, ws.t6);
+        let (rot_s, rot_c) = rotation_gap(&wrist_fk.rot, &flange.rot);
+        // atan2(rot_s, rot_c) equals rot_s / rot_c to rounding wherever it is small.
+        let rot_err = if rot_c > 0.0 {
+            rot_s / rot_c
+        } else {
+            f64::INFINITY
+        };
+        let base = wrist_fk.offset + wrist_fk.rot * tool_pos - target.pos;
+
+        for e in 0..2 {
+            // (half is in [0, pi/2]; the folded elbow's -pi is wrapped to pi.)
+            let (q3, s3) = if e == 0 {
+                (2.0 * half, s3_mag)
             } else {
-                f64::INFINITY
+                (wrap_atan2(-2.0 * half), -s3_mag)
             };
-            let base = wrist_fk.offset + wrist_fk.rot * tool_pos - target.pos;
+            let l = 4 + 2 * k + e;
+            let q2 = wrap_atan2(angles[l]);
+            let (s2, c2) = unit_pair(ys[l], xs[l]);
+            let q4 = wrap_sum(ws.q234 - q2 - q3);
+            let t23 = (s2 * c3 + c2 * s3, c2 * c3 - s2 * s3);
+            // (q5, q6 are wrapped: (0, pi), its negative, exactly 0 or pi; wrapped atan2.)
+            let q = Vector6::new(q1, q2, q3, q4, ws.q5, ws.q6);
 
-            for e in 0..2 {
-                // (half is in [0, pi/2]; the folded elbow's -pi is wrapped to pi.)
-                let (q3, s3) = if e == 0 {
-                    (2.0 * half, s3_mag)
+            // Step 6: verify by the closed-form FK (from the construction's sines and
+            // cosines, a few ulps from those of q).
+            let (r, h) = ur_arm(dh, (s2, c2), t23);
+            let arm_part = Vector3::new(r * wrist_fk.x1.x, r * wrist_fk.x1.y, h);
+            let pos_err = (base + arm_part).norm();
+            let intended = branch_number(s, w, e);
+            let fast = pos_err <= REFINE_ABOVE && rot_err <= REFINE_ABOVE;
+            let finite = q.iter().fold(true, |all, v| all & v.is_finite());
+            let cand = if fast & finite {
+                // The wrist-2 centre of this FK is at p5 . x1 = R, p5 . z1 = d4, so
+                // shoulder_bit_at's wrap(q1 - phi - pi/2) = atan2(-R, d4).
+                let big_r = r + d5 * s234;
+                let shoulder = if d4 > 0.0 {
+                    big_r > 1e-9 * d4
                 } else {
-                    (wrap_atan2(-2.0 * half), -s3_mag)
+                    big_r > 0.0
                 };
-                // q2 = atan2(py, px) - atan2(a3 s3, a2 + a3 c3), as one atan2.
-                let (ka, kb) = (a2 + a3 * c3, a3 * s3);
-                let (y, x) = (py * ka - px * kb, px * ka + py * kb);
-                let q2 = wrap_atan2(math::atan2(y, x));
-                let (s2, c2) = unit_pair(y, x);
-                let q4 = wrap_sum(ws.q234 - q2 - q3);
-                let t23 = (s2 * c3 + c2 * s3, c2 * c3 - s2 * s3);
-                // (q5, q6 are wrapped: (0, pi), its negative, exactly 0 or pi; wrapped atan2.)
-                let q = Vector6::new(q1, q2, q3, q4, ws.q5, ws.q6);
-
-                // Step 6: verify by the closed-form FK (from the construction's sines and
-                // cosines, a few ulps from those of q).
-                let (r, h) = ur_arm(dh, (s2, c2), t23);
-                let arm_part = Vector3::new(r * wrist_fk.x1.x, r * wrist_fk.x1.y, h);
-                let pos_err = (base + arm_part).norm();
-                let intended = branch_number(s, w, e);
-                let fast = pos_err <= REFINE_ABOVE && rot_err <= REFINE_ABOVE;
-                let cand = if fast && q.iter().all(|v| v.is_finite()) {
-                    // The wrist-2 centre of this FK is at p5 . x1 = R, p5 . z1 = d4, so
-                    // shoulder_bit_at's wrap(q1 - phi - pi/2) = atan2(-R, d4).
-                    let big_r = r + d5 * s234;
-                    let shoulder = if d4 > 0.0 {
-                        big_r > 1e-9 * d4
-                    } else {
-                        big_r > 0.0
-                    };
-                    let branch = branch_number(
-                        usize::from(shoulder),
-                        usize::from(q[4] < 0.0),
-                        usize::from(q[2] < 0.0),
-                    );
-                    Candidate {
-                        q,
-                        branch,
-                        intended,
-                        pos_err,
-                        rot_err,
-                    }
-                } else {
-                    let Some(c) = polish(dh, q, target, tool, singular, intended) else {
-                        continue;
-                    };
-                    c
+                let branch = branch_number(
+                    usize::from(shoulder),
+                    usize::from(q[4] < 0.0),
+                    usize::from(q[2] < 0.0),
+                );
+                Candidate {
+                    q,
+                    branch,
+                    intended,
+                    pos_err,
+                    rot_err,
+                }
+            } else {
+                let Some(c) = polish(dh, q, target, tool, singular[s], intended) else {
+                    continue;
                 };
-                cands[intended - 1] = Some(cand);
-            }
+                c
+            };
+            cands[intended - 1] = Some(cand);
         }
     }
 
