@@ -56,14 +56,16 @@ pub struct TcpKinematics {
 
 impl TcpKinematics {
     pub fn new(dh: &DhTable, q: &Vector6<f64>, tool: &Frame) -> Self {
-        let chain = ChainFrames::new(dh, q);
-        let tcp = chain.flange().compose(tool);
-        let jacobian = jacobian_at(&chain, &tcp.pos);
-        TcpKinematics {
-            chain,
-            tcp,
-            jacobian,
-        }
+        // Speed: built in place (the result is the one value returned), not from a chain, a
+        // pose and a matrix moved into it: saves copying the 1.2 kB struct.
+        let mut k = TcpKinematics {
+            chain: ChainFrames::new(dh, q),
+            tcp: Frame::identity(),
+            jacobian: Matrix6::zeros(),
+        };
+        k.tcp = k.chain.flange().compose(tool);
+        k.jacobian = jacobian_at(&k.chain, &k.tcp.pos);
+        k
     }
 
     pub fn jdot_qd(&self, qd: &Vector6<f64>) -> Vector6<f64> {
