@@ -41,7 +41,9 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 /// two kernels, four quadrants); on random joint angles those branches are mispredicted about
 /// half the time and six calls cost about half of the forward kinematics. Here every lane runs
 /// the same straight-line code (the branches become [`select`]s, which the compiler may also pack
-/// two lanes to an SSE2 register, baseline on x86_64): the argument reduction of musl's `__rem_pio2`
+/// two lanes to an SSE2 register, baseline on x86_64; with `if` expressions instead of
+/// `select` the compiler kept three branches per lane: FK 1315 instructions and 5.3 mispredicted
+/// branches per call, 1127 and none with `select`, callgrind): the argument reduction of musl's `__rem_pio2`
 /// (the quadrant chosen by the same thresholds for |x| <= 9 pi/4, rounded `x 2/pi` beyond),
 /// both of its sine kernels and its cosine kernel, then the quadrant's swap and signs. Every
 /// operation is the one `libm` performs, in the same order (plain IEEE-754 additions and
@@ -151,7 +153,9 @@ pub fn atan2(y: f64, x: f64) -> f64 {
 /// division, the interval's `atan` table entries and the quadrant's correction selected after,
 /// the same operations in the same order (so the bits of `libm::atan2`). The lanes for which
 /// `libm::atan2` takes a special path (a NaN, a zero or infinite argument, `x = 1`, `|y / x|`
-/// beyond 2^64 or, with `x < 0`, below 2^-64) are handed to `libm::atan2` itself.
+/// beyond 2^64 or, with `x < 0`, below 2^-64) are handed to `libm::atan2` itself. (The inverse
+/// kinematics' twenty atan2: about 75 instructions per lane and no branch, where the scalar
+/// calls mispredicted about 13 branches per solve; callgrind.)
 #[inline]
 pub fn atan2_n<const N: usize>(y: &[f64; N], x: &[f64; N]) -> [f64; N] {
     const PI: f64 = f64::from_bits(0x4009_21FB_5444_2D18);
