@@ -155,7 +155,7 @@ pub fn atan2(y: f64, x: f64) -> f64 {
 /// `libm::atan2` takes a special path (a NaN, a zero or infinite argument, `x = 1`, `|y / x|`
 /// beyond 2^64 or, with `x < 0`, below 2^-64) are handed to `libm::atan2` itself. (The inverse
 /// kinematics' twenty atan2: about 75 instructions per lane and no branch, where the scalar
-/// calls mispredicted about 13 branches per solve; callgrind.)
+/// calls mispredicted about 38 branches per solve, 12 of them indirect jumps; callgrind.)
 #[inline]
 pub fn atan2_n<const N: usize>(y: &[f64; N], x: &[f64; N]) -> [f64; N] {
     const PI: f64 = f64::from_bits(0x4009_21FB_5444_2D18);
