@@ -790,10 +790,10 @@ pub fn solve(dh: &DhTable, target: &Frame, tool: &Frame, reference: &Vector6<f64
     // the angles whose sines and cosines their FK needs. Speed: the FK of the 8 candidates needs
     // 48 sines and cosines; the 28 distinct ones are evaluated in one branch-free pass
     // (`math::sin_cos_n`, the bits of `math::sin_cos`; about 2500 instructions per solve, where
-    // 28 scalar calls would add their mispredicted branches). Lanes: q1 of shoulder bit s at s, q5 of
-    // its w = 0 wrist at 2 + s (the w = 1 twin's is its negative), q6 of wrist solution k at
-    // 4 + k, q3 of its e = 0 elbow at 8 + k (the e = 1 elbow's is its negative, or the same pi),
-    // q2 and q4 of candidate i at 12 + i and 20 + i; unused lanes 0.
+    // 28 scalar calls would add their mispredicted branches). Lanes: q1 of shoulder bit s at s,
+    // q5 of its w = 0 wrist at 2 + s (the w = 1 twin's is its negative), q6 of wrist solution k
+    // at 4 + k, q3 of its e = 0 elbow at 8 + k (the e = 1 elbow's is its negative, or the same
+    // pi), q2 and q4 of candidate i at 12 + i and 20 + i; unused lanes 0.
     let mut qs: [Option<Vector6<f64>>; 8] = [None; 8];
     let mut lanes = [0.0; 28];
     for k in 0..4 {

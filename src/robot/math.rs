@@ -80,20 +80,31 @@ pub fn sin_cos_n<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
         let ix = (bits >> 32) as u32 & 0x7fff_ffff;
         let neg = bits & SIGN;
         // The quadrant count n, as a float: libm's fixed choice up to 9 pi/4, else rint(x 2/pi).
-        let k = 1.0
-            + f64::from(u8::from(ix > 0x4002_d97c))
-            + f64::from(u8::from(ix > 0x400f_6a7a))
-            + f64::from(u8::from(ix > 0x4015_fdbc));
+        let k: f64 = if ix <= 0x4002_d97c {
+            1.0
+        } else if ix <= 0x400f_6a7a {
+            2.0
+        } else if ix <= 0x4015_fdbc {
+            3.0
+        } else {
+            4.0
+        };
         let f_small = f64::from_bits(k.to_bits() | neg);
         let f_medium = (xi * INV_PIO2 + TO_INT) - TO_INT;
         let direct = ix <= 0x3fe9_21fb; // |x| ~<= pi/4: no reduction, kernels with y = 0
-        let f_n = select(direct, 0.0, select(ix <= 0x401c_463b, f_small, f_medium));
+        let f_n = if direct {
+            0.0
+        } else if ix <= 0x401c_463b {
+            f_small
+        } else {
+            f_medium
+        };
         // One round of Cody-Waite reduction (the constants' first part has 33 bits: exact).
         let r = xi - f_n * PIO2_1;
         let w = f_n * PIO2_1T;
         let y0 = r - w;
         let y1 = (r - y0) - w;
-        let (y0, y1) = (select(direct, xi, y0), select(direct, 0.0, y1));
+        let (y0, y1) = if direct { (xi, 0.0) } else { (y0, y1) };
         // Where libm takes another path: its medium reduction would refine (cancellation), its
         // "close to a multiple of pi/2" cases, huge arguments, NaN and infinities.
         let ey = ((y0.to_bits() >> 52) & 0x7ff) as i32;
@@ -108,11 +119,11 @@ pub fn sin_cos_n<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
         let w = z * z;
         let r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
         let v = z * y0;
-        let s = select(
-            direct,
-            y0 + v * (S1 + z * r),
-            y0 - ((z * (0.5 * y1 - v * r) - y1) - v * S1),
-        );
+        let s = if direct {
+            y0 + v * (S1 + z * r)
+        } else {
+            y0 - ((z * (0.5 * y1 - v * r) - y1) - v * S1)
+        };
         let rc = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
         let hz = 0.5 * z;
         let wc = 1.0 - hz;
@@ -120,12 +131,20 @@ pub fn sin_cos_n<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
         // Quadrant: n mod 4 from the low bits of f_n + 1.5 2^52 (exact for |n| < 2^51).
         let n = (f_n + TO_INT).to_bits();
         let odd = n & 1 != 0;
-        let (s, c) = (select(odd, c, s), select(odd, s, c));
+        let (s, c) = if odd { (c, s) } else { (s, c) };
         let s_sign = (n & 2) << 62;
         let c_sign = (n.wrapping_add(1) & 2) << 62;
         let tiny = ix < 0x3e46_a09e; // |x| < 2^-27 sqrt 2: (x, 1), as libm returns
-        sin[i] = select(tiny, xi, f64::from_bits(s.to_bits() ^ s_sign));
-        cos[i] = select(tiny, 1.0, f64::from_bits(c.to_bits() ^ c_sign));
+        sin[i] = if tiny {
+            xi
+        } else {
+            f64::from_bits(s.to_bits() ^ s_sign)
+        };
+        cos[i] = if tiny {
+            1.0
+        } else {
+            f64::from_bits(c.to_bits() ^ c_sign)
+        };
     }
     if slow.iter().any(|&b| b) {
         for i in 0..N {
