@@ -43,10 +43,10 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 /// the same straight-line code (the branches become [`select`]s, which the compiler may also pack
 /// two lanes to an SSE2 register, baseline on x86_64; with `if` expressions instead the compiler
 /// kept three branches per lane: FK 1315 instructions and 5.3 mispredicted branches per call,
-/// 1127 and none with `select` (callgrind); FK's time about the same, FK + Jacobian's 10 %
-/// less, the inverse kinematics' 28 lanes branch-free): the argument reduction of musl's
-/// `__rem_pio2` (the quadrant chosen by the same thresholds for |x| <= 9 pi/4, rounded `x 2/pi` beyond),
-/// both of its sine kernels and its cosine kernel, then the quadrant's swap and signs. Every
+/// 1127 and none with `select` (callgrind); FK's time about the same, FK + Jacobian's 8 % less,
+/// the inverse kinematics' 28 lanes branch-free): the argument reduction of musl's `__rem_pio2`
+/// (the quadrant chosen by the same thresholds for |x| <= 9 pi/4, rounded `x 2/pi` beyond), both
+/// of its sine kernels and its cosine kernel, then the quadrant's swap and signs. Every
 /// operation is the one `libm` performs, in the same order (plain IEEE-754 additions and
 /// multiplications, no FMA, nothing that depends on the CPU), so the results are the bits of
 /// `libm::sincos`. The few arguments for which `libm` takes another path (|x| >= 2^20 pi/2, NaN,
