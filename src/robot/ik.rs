@@ -47,20 +47,21 @@
 //!    decides. `q2 = atan2(Y, X) - atan2(a3 s3, a2 + a3 c3)`, `q4 = q234 - q2 - q3`.
 //!    The `w = 1` twin of a wrist solution is `-q5`, `q6 + pi`, `q234 + pi` (so steps 2-4 take
 //!    three `atan2` per shoulder branch), and `q2` is one `atan2` of the angle difference.
-//! 6. Every candidate (angles wrapped to (-pi, pi]) is checked by the FK of its own angles
-//!    against the target: the closed form above from `sin`/`cos` of the returned angles (the
-//!    bits of `math::sin_cos`, as the chain's FK takes them; `q23`, `q234` by the angle-sum
-//!    formula), never from the construction's intermediate sines and cosines. Angles shared by
-//!    several candidates are evaluated once (q1 per shoulder bit, q6 per wrist solution), and a
-//!    negated angle takes the negated sine (q5 of the `w = 1` twin, q3 of the `e = 1` elbow:
-//!    `sin_cos(-x) = (-sin x, cos x)` bit for bit), so the eight candidates need 28 sines and
-//!    cosines, in one branch-free batch. The orientation residual `atan2(s, c)` is taken as
-//!    `s / c`, equal to rounding wherever it matters (below 1e-9). A candidate whose residual
-//!    exceeds 1e-14 (or is NaN) is checked again by the composed chain and refined by up to two
-//!    Newton steps on that FK residual (6x6 geometric Jacobian, LU; at the wrist singularity
-//!    least squares on joints 1-4 with joints 5 and 6 held), a step being kept only if it lowers
-//!    the residual (`polish`, out of line: rare). It is exact when the residual is below 1e-9 m
-//!    and 1e-9 rad.
+//! 6. Every candidate (angles wrapped to (-pi, pi]) is checked by FK of the TCP against the target:
+//!    the closed form above, fed with the sines and cosines the construction already has instead
+//!    of `sin`/`cos` of the angles: each `(sin, cos)` of an `atan2(y, x)` is `(y, x) / |(y, x)|`
+//!    (`s1, c1` by the angle-sum formula from `phi` and `alpha`'s; `c3 = (w' - u) / (w' + u)`,
+//!    `s3 = 2 sqrt(u w') / (w' + u)`; `q23` by the angle sum; the `w = 1` twins' negated). They
+//!    are a few ulps from `sin`/`cos` of the returned angles, i.e. ~1e-16 m, far below the
+//!    tolerance (the tests verify every returned solution again by the plain FK of its angles).
+//!    The rotation and the part of the position that do not depend on `q2, q3` are shared by
+//!    the two elbow branches; the orientation residual `atan2(s, c)` is taken as `s / c`, equal
+//!    to rounding wherever it matters (below 1e-9). A candidate whose residual exceeds 1e-14 (or
+//!    is NaN) is checked again by the composed chain from `sin`/`cos` of its angles and refined
+//!    by up to two Newton steps on that exact FK residual (6x6 geometric Jacobian, LU; at the
+//!    wrist singularity least squares on joints 1-4 with joints 5 and 6 held), a step being kept
+//!    only if it lowers the residual (`polish`, out of line: rare). It is exact when the residual
+//!    is below 1e-9 m and 1e-9 rad.
 //! 7. Branch numbers `b = 1 + 4 s + 2 w + e` are recomputed from each exact solution
 //!    ([`branch_of`]'s rule; the shoulder bit from the FK's wrist-2 centre, where
 //!    `q1 - phi - pi/2 = atan2(-R, d4)`); solutions that are not distinct (no joint differs by more than 1e-6 rad
@@ -452,12 +453,6 @@ struct Candidate {
 /// A sine and cosine `(s, c)` of one angle.
 type SinCos = (f64, f64);
 
-/// The sine and cosine of `a + b` from those of `a` and `b`.
-#[inline]
-fn angle_sum((sa, ca): SinCos, (sb, cb): SinCos) -> SinCos {
-    (sa * cb + ca * sb, ca * cb - sa * sb)
-}
-
 /// `(y, x) / |(y, x)|`: the sine and cosine of `atan2(y, x)` to a few ulps, without evaluating
 /// them (`|(y, x)|` must neither overflow nor underflow to zero, true for the construction's
 /// arguments of finite targets; otherwise the result is NaN or infinite and the FK check fails).
@@ -584,12 +579,14 @@ fn rotation_gap(a: &Matrix3<f64>, b: &Matrix3<f64>) -> SinCos {
     (0.5 * v.norm(), 0.5 * (tr - 1.0))
 }
 
-/// One wrist solution `(q5, q6, q234)` of a shoulder branch, with the sine and cosine of `q234`.
+/// The sines and cosines of one wrist solution `(q5, q6, q234)` of a shoulder branch.
 #[derive(Clone, Copy)]
 struct WristSolution {
     q5: f64,
     q6: f64,
     q234: f64,
+    t5: SinCos,
+    t6: SinCos,
     t234: SinCos,
 }
 
@@ -616,6 +613,8 @@ fn singular_wrist(
         q5,
         q6,
         q234: math::atan2(y, x),
+        t5: math::sin_cos(q5),
+        t6: (s6, c6),
         t234: unit_pair(y, x),
     })
 }
@@ -666,9 +665,8 @@ pub fn solve(dh: &DhTable, target: &Frame, tool: &Frame, reference: &Vector6<f64
     // Speed: every atan2 of steps 1-5 takes arguments formed algebraically (the sines and
     // cosines the later steps need are `unit_pair`s, never functions of an angle), so the twenty
     // of them run in two branch-free batches, `math::atan2_n` (the bits of `math::atan2`): one
-    // for steps 1-4 of both shoulder bits, one for step 5 of every branch. With the selects
-    // below, mispredicted branches per solve on random targets fell from 64 to 13 (callgrind),
-    // the solve from about 870 to 590 ns.
+    // for steps 1-4 of both shoulder bits, one for step 5 of every branch. Twenty scalar calls
+    // mispredicted about 30 branches per solve on random targets.
 
     // Step 1: the shoulder angle.
     let rho = (p5.x * p5.x + p5.y * p5.y).sqrt();
@@ -689,8 +687,8 @@ pub fn solve(dh: &DhTable, target: &Frame, tool: &Frame, reference: &Vector6<f64
     let scale = 1.0 / (rho * (d4 * d4 + root * root).sqrt());
     let mut t1 = [(0.0, 0.0); 2];
     let mut c5_target = [0.0; 2];
-    // Per shoulder bit: the sine and cosine of q234 (w = 0).
-    let mut t234 = [(0.0, 0.0); 2];
+    // Per shoulder bit: the sines and cosines of q5, q6, q234 (w = 0).
+    let mut twist = [[(0.0, 0.0); 3]; 2];
     let mut singular = [false; 2];
     for s in 0..2 {
         let sign = if s == 0 { 1.0 } else { -1.0 };
@@ -716,7 +714,7 @@ pub fn solve(dh: &DhTable, target: &Frame, tool: &Frame, reference: &Vector6<f64
         (ys[k], xs[k]) = (s5_mag, c5);
         (ys[k + 1], xs[k + 1]) = (y, x);
         (ys[k + 2], xs[k + 2]) = (y4, x4);
-        t234[s] = unit_pair(y4, x4);
+        twist[s] = [unit_pair(s5_mag, c5), (s6, c6), unit_pair(y4, x4)];
     }
     let angles = math::atan2_n(&ys, &xs);
     let (phi, alpha) = (angles[0], angles[1]);
@@ -737,18 +735,22 @@ pub fn solve(dh: &DhTable, target: &Frame, tool: &Frame, reference: &Vector6<f64
             continue;
         }
         let [a5, a6, a234] = [angles[2 + 3 * s], angles[3 + 3 * s], angles[4 + 3 * s]];
-        let (s234, c234) = t234[s];
+        let [(s5, c5), (s6, c6), (s234, c234)] = twist[s];
         let (q5, q6) = (a5, wrap_atan2(a6)); // q5 in (0, pi)
         wrists[2 * s] = Some(WristSolution {
             q5,
             q6,
             q234: a234,
+            t5: (s5, c5),
+            t6: (s6, c6),
             t234: (s234, c234),
         });
         wrists[2 * s + 1] = Some(WristSolution {
             q5: -q5,
             q6: half_turn(q6),
             q234: half_turn(a234),
+            t5: (-s5, c5),
+            t6: (-s6, -c6),
             t234: (-s234, -c234),
         });
     }
@@ -756,8 +758,8 @@ pub fn solve(dh: &DhTable, target: &Frame, tool: &Frame, reference: &Vector6<f64
     // Step 5: the planar two-link problem of each wrist solution k = 2 s + w. atan2 lanes: k for
     // half of q3, 4 + 2 k + e for q2 (unused lanes keep a harmless pair).
     let (mut ys, mut xs) = ([1.0; 12], [2.0; 12]);
-    // Does the arm reach wrist solution k?
-    let mut reaches = [false; 4];
+    // (sin q3 for e = 0, cos q3) of each wrist solution that the arm reaches.
+    let mut planar: [Option<(f64, f64)>; 4] = [None; 4];
     for k in 0..4 {
         let Some(ws) = wrists[k] else { continue };
         let (s234, c234) = ws.t234;
@@ -782,74 +784,24 @@ pub fn solve(dh: &DhTable, target: &Frame, tool: &Frame, reference: &Vector6<f64
             let l = 4 + 2 * k + e;
             (ys[l], xs[l]) = (py * ka - px * kb, px * ka + py * kb);
         }
-        reaches[k] = true;
+        planar[k] = Some((s3_mag, c3));
     }
     let angles = math::atan2_n(&ys, &xs);
 
-    // Step 6: the candidates, at index i = b - 1 = 4 s + 2 w + e (b the intended branch), and
-    // the angles whose sines and cosines their FK needs. Speed: the FK of the 8 candidates needs
-    // 48 sines and cosines; the 28 distinct ones are evaluated in one branch-free pass
-    // (`math::sin_cos_n`, the bits of `math::sin_cos`; about 2500 instructions per solve, where
-    // 28 scalar calls would add their mispredicted branches). Lanes: q1 of shoulder bit s at s,
-    // q5 of its w = 0 wrist at 2 + s (the w = 1 twin's is its negative), q6 of wrist solution k
-    // at 4 + k, q3 of its e = 0 elbow at 8 + k (the e = 1 elbow's is its negative, or the same
-    // pi), q2 and q4 of candidate i at 12 + i and 20 + i; unused lanes 0.
-    let mut qs: [Option<Vector6<f64>>; 8] = [None; 8];
-    let mut lanes = [0.0; 28];
+    // The TCP offset in the flange frame, for the position residual.
+    let tool_pos = tool.pos;
     for k in 0..4 {
-        let (Some(ws), true) = (wrists[k], reaches[k]) else {
+        let (Some(ws), Some((s3_mag, c3))) = (wrists[k], planar[k]) else {
             continue;
         };
         let (s, w) = (k / 2, k % 2);
         let sign = if s == 0 { 1.0 } else { -1.0 };
         let q1 = wrap_sum(phi + FRAC_PI_2 + sign * alpha);
+        let (s234, _) = ws.t234;
         let half = angles[k];
-        lanes[s] = q1;
-        lanes[2 + s] = if w == 0 { ws.q5 } else { -ws.q5 };
-        lanes[4 + k] = ws.q6;
-        lanes[8 + k] = 2.0 * half;
-        for e in 0..2 {
-            // (half is in [0, pi/2]; the folded elbow's -pi is wrapped to pi.)
-            let q3 = if e == 0 {
-                2.0 * half
-            } else {
-                wrap_atan2(-2.0 * half)
-            };
-            let i = 2 * k + e;
-            let q2 = wrap_atan2(angles[4 + i]);
-            let q4 = wrap_sum(ws.q234 - q2 - q3);
-            lanes[12 + i] = q2;
-            lanes[20 + i] = q4;
-            // (q5, q6 are wrapped: (0, pi), its negative, exactly 0 or pi; wrapped atan2.)
-            qs[i] = Some(Vector6::new(q1, q2, q3, q4, ws.q5, ws.q6));
-        }
-    }
-    let (sin, cos) = math::sin_cos_n(&lanes);
 
-    // Step 6: verify each candidate by the closed-form FK of its own angles. The TCP offset in
-    // the flange frame, for the position residual.
-    let tool_pos = tool.pos;
-    for (i, q) in qs.iter().enumerate() {
-        let Some(q) = *q else { continue };
-        let (s, w, e, k) = (i / 4, (i / 2) % 2, i % 2, i / 2);
-        let t1 = (sin[s], cos[s]);
-        // sin_cos(-x) = (-sin x, cos x), bit for bit (libm's sine is odd, its cosine even).
-        let t5 = if w == 0 {
-            (sin[2 + s], cos[2 + s])
-        } else {
-            (-sin[2 + s], cos[2 + s])
-        };
-        let t6 = (sin[4 + k], cos[4 + k]);
-        let t3 = if e == 1 && q[2].to_bits() == (-lanes[8 + k]).to_bits() {
-            (-sin[8 + k], cos[8 + k])
-        } else {
-            (sin[8 + k], cos[8 + k])
-        };
-        let t2 = (sin[12 + i], cos[12 + i]);
-        let t4 = (sin[20 + i], cos[20 + i]);
-        let t23 = angle_sum(t2, t3);
-        let t234 = angle_sum(t23, t4);
-        let wrist_fk = ur_wrist(dh, t1, t234, t5, t6);
+        // Step 6's closed-form FK: the parts shared by both elbow branches.
+        let wrist_fk = ur_wrist(dh, t1[s], ws.t234, ws.t5, ws.t6);
         let (rot_s, rot_c) = rotation_gap(&wrist_fk.rot, &flange.rot);
         // atan2(rot_s, rot_c) equals rot_s / rot_c to rounding wherever it is small.
         let rot_err = if rot_c > 0.0 {
@@ -857,40 +809,60 @@ pub fn solve(dh: &DhTable, target: &Frame, tool: &Frame, reference: &Vector6<f64
         } else {
             f64::INFINITY
         };
-        let (r, h) = ur_arm(dh, t2, t23);
-        let arm_part = Vector3::new(r * wrist_fk.x1.x, r * wrist_fk.x1.y, h);
-        let pos_err = (wrist_fk.offset + wrist_fk.rot * tool_pos + arm_part - target.pos).norm();
-        let intended = i + 1;
-        let fast = pos_err <= REFINE_ABOVE && rot_err <= REFINE_ABOVE;
-        let finite = q.iter().fold(true, |all, v| all & v.is_finite());
-        let cand = if fast & finite {
-            // The wrist-2 centre of this FK is at p5 . x1 = R, p5 . z1 = d4, so
-            // shoulder_bit_at's wrap(q1 - phi - pi/2) = atan2(-R, d4).
-            let big_r = r + d5 * t234.0;
-            let shoulder = if d4 > 0.0 {
-                big_r > 1e-9 * d4
+        let base = wrist_fk.offset + wrist_fk.rot * tool_pos - target.pos;
+
+        for e in 0..2 {
+            // (half is in [0, pi/2]; the folded elbow's -pi is wrapped to pi.)
+            let (q3, s3) = if e == 0 {
+                (2.0 * half, s3_mag)
             } else {
-                big_r > 0.0
+                (wrap_atan2(-2.0 * half), -s3_mag)
             };
-            let branch = branch_number(
-                usize::from(shoulder),
-                usize::from(q[4] < 0.0),
-                usize::from(q[2] < 0.0),
-            );
-            Candidate {
-                q,
-                branch,
-                intended,
-                pos_err,
-                rot_err,
-            }
-        } else {
-            let Some(c) = polish(dh, q, target, tool, singular[s], intended) else {
-                continue;
+            let l = 4 + 2 * k + e;
+            let q2 = wrap_atan2(angles[l]);
+            let (s2, c2) = unit_pair(ys[l], xs[l]);
+            let q4 = wrap_sum(ws.q234 - q2 - q3);
+            let t23 = (s2 * c3 + c2 * s3, c2 * c3 - s2 * s3);
+            // (q5, q6 are wrapped: (0, pi), its negative, exactly 0 or pi; wrapped atan2.)
+            let q = Vector6::new(q1, q2, q3, q4, ws.q5, ws.q6);
+
+            // Step 6: verify by the closed-form FK (from the construction's sines and
+            // cosines, a few ulps from those of q).
+            let (r, h) = ur_arm(dh, (s2, c2), t23);
+            let arm_part = Vector3::new(r * wrist_fk.x1.x, r * wrist_fk.x1.y, h);
+            let pos_err = (base + arm_part).norm();
+            let intended = branch_number(s, w, e);
+            let fast = pos_err <= REFINE_ABOVE && rot_err <= REFINE_ABOVE;
+            let finite = q.iter().fold(true, |all, v| all & v.is_finite());
+            let cand = if fast & finite {
+                // The wrist-2 centre of this FK is at p5 . x1 = R, p5 . z1 = d4, so
+                // shoulder_bit_at's wrap(q1 - phi - pi/2) = atan2(-R, d4).
+                let big_r = r + d5 * s234;
+                let shoulder = if d4 > 0.0 {
+                    big_r > 1e-9 * d4
+                } else {
+                    big_r > 0.0
+                };
+                let branch = branch_number(
+                    usize::from(shoulder),
+                    usize::from(q[4] < 0.0),
+                    usize::from(q[2] < 0.0),
+                );
+                Candidate {
+                    q,
+                    branch,
+                    intended,
+                    pos_err,
+                    rot_err,
+                }
+            } else {
+                let Some(c) = polish(dh, q, target, tool, singular[s], intended) else {
+                    continue;
+                };
+                c
             };
-            c
-        };
-        cands[i] = Some(cand);
+            cands[intended - 1] = Some(cand);
+        }
     }
 
     // Step 7: place by recomputed branch, lowest branch first, merging coincident solutions.
