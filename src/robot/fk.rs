@@ -99,11 +99,11 @@ pub struct JointTrig {
 impl JointTrig {
     #[inline]
     pub fn new(dh: &DhTable, q: &Vector6<f64>) -> Self {
-        // Speed: the six angles in one branch-free call (`math::sin_cos6`, the bits of six
+        // Speed: the six angles in one branch-free call (`math::sin_cos_n`, the bits of six
         // `math::sin_cos`), which saves the mispredicted branches of six scalar calls on
         // random angles.
         let angles: [f64; 6] = std::array::from_fn(|i| q[i] + dh.rows[i].offset);
-        let (s, c) = math::sin_cos6(&angles);
+        let (s, c) = math::sin_cos_n(&angles);
         JointTrig { s, c }
     }
 }
@@ -155,11 +155,16 @@ impl ChainFrames {
 
     #[inline]
     pub fn from_trig(dh: &DhTable, trig: JointTrig) -> Self {
-        let mut frames = [Frame::identity(); 7];
+        // Speed: built in place in the returned value, which saves a copy of the seven frames
+        // (about 100 instructions of memcpy per call).
+        let mut chain = ChainFrames {
+            frames: [Frame::identity(); 7],
+            trig,
+        };
         for i in 0..6 {
-            frames[i + 1] = next_frame(dh, i, &frames[i], trig.s[i], trig.c[i]);
+            chain.frames[i + 1] = next_frame(dh, i, &chain.frames[i], trig.s[i], trig.c[i]);
         }
-        ChainFrames { frames, trig }
+        chain
     }
 
     pub fn flange(&self) -> &Frame {
