@@ -50,8 +50,9 @@ fn digest(id: &str, reals: &[(&str, f64)], integers: &[(&str, i32)]) -> String {
     hash.finalize().iter().map(|b| format!("{b:02x}")).collect()
 }
 
-/// Golden digests computed with the fixed-RK4 plant before the error-controlled solver was
-/// added (commit 92b103c): solver 1 must reproduce them bit for bit.
+/// Golden digests of the fixed-RK4 plant, first computed before the error-controlled solver was
+/// added (commit 92b103c) and recomputed whenever the dynamics' rounding changed on purpose
+/// (Newton-Euler and CRBA in joint frames): solver 1 must reproduce them bit for bit.
 #[test]
 fn solver_1_is_the_fixed_rk4_of_before_bit_for_bit() {
     let loaded: &[(&str, f64)] = &[
@@ -66,17 +67,17 @@ fn solver_1_is_the_fixed_rk4_of_before_bit_for_bit() {
         (
             "UR10e_Dynamics",
             &[],
-            "371292ebb532e8920891646a560201cdab08fece67b0d57db3e0dad687e43169",
+            "2aa6af3de7c64f20bfdcc8032e3e2a33df9370fbdecb051ae22c839094faf087",
         ),
         (
             "UR10e_Dynamics",
             loaded,
-            "22116d3d180d196dee62d5907048e28adba7689a2512eff780999f379024e736",
+            "1a836b720e939ccfe5ac989589eb0ac90302cc5cbece927898e445d939f7d5b5",
         ),
         (
             "UR10e",
             &[],
-            "44364aae3b39df527b2cbc4a1be3e4fbefa51bd4d76c96aa6a83da0046b6cc22",
+            "ebd99e1fe6d54c14ac661dab465d1826b12855c1b4cefc64fc30e2e5dfd26f84",
         ),
     ];
     let mut failed = Vec::new();

@@ -3,9 +3,10 @@
 use super::common::{home, DynParams, J6};
 use super::variables::{Builder, Group, ModelInfo, Shape, Values};
 use super::{Log, Model};
-use crate::robot::dynamics::crba::mass_matrix_bodies;
-use crate::robot::dynamics::rnea::{gravity_bodies, rnea_bodies};
+use crate::robot::dynamics::crba::mass_matrix_frames;
+use crate::robot::dynamics::rnea::{gravity_torque, rnea_frames};
 use crate::robot::dynamics::DynModel;
+use crate::robot::dynamics::JointFrames;
 use nalgebra::{Vector3, Vector6};
 use std::sync::OnceLock;
 
@@ -110,15 +111,18 @@ impl Model for InverseDynamics {
             v.vector::<6>(l.qdd),
         );
         let m = &self.model;
-        let b = m.bodies(&q);
+        let x = JointFrames::new(m.dh(), &q);
         let zero = Vector6::zeros();
         v.set_vector(
             l.tau,
-            &(rnea_bodies(&b, &m.gravity, &qd, &qdd) + m.friction.torque(&qd)),
+            &(rnea_frames(m, &x, &m.gravity, &qd, &qdd) + m.friction.torque(&qd)),
         );
-        v.set_matrix(l.mass, &mass_matrix_bodies(&b));
-        v.set_vector(l.coriolis, &rnea_bodies(&b, &Vector3::zeros(), &qd, &zero));
-        v.set_vector(l.gravity, &gravity_bodies(&b, &m.gravity));
+        v.set_matrix(l.mass, &mass_matrix_frames(m, &x));
+        v.set_vector(
+            l.coriolis,
+            &rnea_frames(m, &x, &Vector3::zeros(), &qd, &zero),
+        );
+        v.set_vector(l.gravity, &gravity_torque(m, &q));
     }
 
     fn do_step(&mut self, _: &mut Values, _: f64, _: f64, _: &mut dyn Log) -> Result<(), String> {

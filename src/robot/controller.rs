@@ -2,7 +2,7 @@
 //! `tau = M(q) (qdd_d + Kv e_dot + Kp e) + C(q, qd) qd + g(q) + friction(qd)`, `e = q_d - q`,
 //! each joint clipped to `[-tau_max, tau_max]`. One RNEA pass computes it.
 
-use super::dynamics::rnea::rnea_bodies;
+use super::dynamics::rnea::inverse_dynamics;
 use super::dynamics::DynModel;
 use nalgebra::Vector6;
 
@@ -35,8 +35,7 @@ pub fn computed_torque(
     let e = d.q - q;
     let e_dot = d.qd - qd;
     let qdd_ref = d.qdd + gains.kv.component_mul(&e_dot) + gains.kp.component_mul(&e);
-    let raw =
-        rnea_bodies(&model.bodies(q), &model.gravity, qd, &qdd_ref) + model.friction.torque(qd);
+    let raw = inverse_dynamics(model, q, qd, &qdd_ref);
     let mut saturated = false;
     let tau = Vector6::from_fn(|j, _| {
         let lim = gains.tau_max[j];

@@ -11,7 +11,7 @@
 //! there ([`MomentumObserver::evaluate`]); [`MomentumObserver::commit_step`] stores the point.
 
 use super::dynamics::coriolis::coriolis_matrix_bodies;
-use super::dynamics::crba::mass_matrix_bodies;
+use super::dynamics::crba::mass_matrix;
 use super::dynamics::rnea::gravity_bodies;
 use super::dynamics::DynModel;
 use nalgebra::Vector6;
@@ -51,7 +51,7 @@ pub fn gamma_and_momentum(
     let b = model.bodies(q);
     let c = coriolis_matrix_bodies(&b, qd);
     let gamma = c.transpose() * qd - gravity_bodies(&b, &model.gravity) - model.friction.torque(qd);
-    (gamma, mass_matrix_bodies(&b) * qd)
+    (gamma, mass_matrix(model, q) * qd)
 }
 
 impl MomentumObserver {

@@ -12,10 +12,21 @@
 //! where `I^c`, `Idot^c` and `H^c` (momentum) are sums over links m..6. Symmetry of the spatial
 //! inertia and of its rate lets every entry reuse three products per `m`: `O(n^2)` dot products.
 
-use super::crba::composite;
 use super::{Bodies, DynModel};
 use crate::robot::spatial::{inertia_rate, Force, Inertia, Motion};
 use nalgebra::{Matrix6, Vector6};
+
+/// Composite inertias `I^c_k = sum_{j >= k} I_j` (base frame).
+#[inline]
+fn composite(b: &Bodies) -> [Inertia; 6] {
+    let mut c = [Inertia::default(); 6];
+    let mut acc = Inertia::default();
+    for k in (0..6).rev() {
+        acc.add_assign(&b.inertia[k]);
+        c[k] = acc;
+    }
+    c
+}
 
 #[inline]
 pub fn coriolis_matrix_bodies(b: &Bodies, qd: &Vector6<f64>) -> Matrix6<f64> {

@@ -1,32 +1,32 @@
-//! Joint-space inertia matrix by the composite-rigid-body algorithm:
-//! `M_ij = s_i . (I^c_{max(i,j)} s_j)` with `I^c_k` the inertia of links k..6 as one body.
+//! Joint-space inertia matrix by the composite-rigid-body algorithm in joint frames (as in
+//! Featherstone and Pinocchio's `crba`): with `I^c_j` the inertia of links j..6 as one body in
+//! joint frame j, `I^c_j = I_j + X_{j+1}^T I^c_{j+1} X_{j+1}`; the force `F = I^c_j s` carried
+//! down the chain, `F <- X_{i+1}^T F`, gives `M_ij` as its z moment in joint frame i.
+//!
+//! Speed: no link inertia is turned into the base frame per call; the five composite inertias
+//! are carried by a turn about z, an exact quarter turn about x and a shift along the DH row, on
+//! the six entries of a symmetric tensor: 4566 -> 2969 instructions per call.
 
-use super::{Bodies, DynModel};
-use crate::robot::spatial::Inertia;
+use super::{DynModel, JointFrames};
 use nalgebra::{Matrix6, Vector6};
 
-/// Composite inertias `I^c_k = sum_{j >= k} I_j`.
+/// `M` at the joint frames `x`; exactly symmetric (each entry computed once and mirrored).
 #[inline]
-pub fn composite(b: &Bodies) -> [Inertia; 6] {
-    let mut c = [Inertia::default(); 6];
-    let mut acc = Inertia::default();
-    for k in (0..6).rev() {
-        acc.add_assign(&b.inertia[k]);
-        c[k] = acc;
-    }
-    c
-}
-
-#[inline]
-pub fn mass_matrix_bodies(b: &Bodies) -> Matrix6<f64> {
-    let comp = composite(b);
+pub fn mass_matrix_frames(model: &DynModel, x: &JointFrames) -> Matrix6<f64> {
     let mut m = Matrix6::zeros();
-    for j in 0..6 {
-        let f = comp[j].apply(&b.axis[j]);
-        for i in 0..=j {
-            let v = b.axis[i].dot(&f);
-            m[(i, j)] = v;
-            m[(j, i)] = v;
+    let mut comp = model.joint_inertia[5];
+    for j in (0..6).rev() {
+        if j < 5 {
+            let mut c = model.joint_inertia[j];
+            c.add_assign(&x.step[j + 1].inertia_to_parent(&comp));
+            comp = c;
+        }
+        let mut f = comp.apply_z();
+        m[(j, j)] = f.ang.z;
+        for i in (0..j).rev() {
+            f = x.step[i + 1].force_to_parent(&f);
+            m[(i, j)] = f.ang.z;
+            m[(j, i)] = f.ang.z;
         }
     }
     m
@@ -34,9 +34,8 @@ pub fn mass_matrix_bodies(b: &Bodies) -> Matrix6<f64> {
 
 /// `M(q)`.
 pub fn mass_matrix(model: &DynModel, q: &Vector6<f64>) -> Matrix6<f64> {
-    mass_matrix_bodies(&model.bodies(q))
+    mass_matrix_frames(model, &JointFrames::new(model.dh(), q))
 }
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -140,7 +140,7 @@ impl Fsal {
     pub fn new(model: &DynModel, s: &State) -> Self {
         Fsal {
             state: *s,
-            terms: DynTerms::new(model, &model.bodies(&s.q), &s.qd),
+            terms: DynTerms::new(model, &s.q, &s.qd),
         }
     }
 
@@ -213,7 +213,7 @@ fn trial(
     rtol: f64,
 ) -> Option<(State, f64, Fsal, Vector6<f64>)> {
     let eval = |q: Vector6<f64>, qd: Vector6<f64>| -> Option<(DynTerms, Vector6<f64>)> {
-        let terms = DynTerms::new(model, &model.bodies(&q), &qd);
+        let terms = DynTerms::new(model, &q, &qd);
         let qdd = terms.acceleration(tau)?;
         Some((terms, qdd))
     };
@@ -281,8 +281,7 @@ fn initial_step(
         q: s.q + s.qd * h,
         qd: s.qd + k1 * h,
     };
-    let b = model.bodies(&euler.q);
-    let Some(k2) = DynTerms::new(model, &b, &euler.qd).acceleration(tau) else {
+    let Some(k2) = DynTerms::new(model, &euler.q, &euler.qd).acceleration(tau) else {
         return h.max(H_MIN);
     };
     let der2 = norm2(&(euler.qd - s.qd), &(k2 - k1)).sqrt() / h;

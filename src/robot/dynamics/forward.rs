@@ -5,9 +5,9 @@
 //! articulated-body algorithm and exact to rounding, and it also gives `M` for the energy and
 //! the observer.
 
-use super::crba::mass_matrix_bodies;
-use super::rnea::rnea_bodies;
-use super::{Bodies, DynModel};
+use super::crba::mass_matrix_frames;
+use super::rnea::rnea_frames;
+use super::{DynModel, JointFrames};
 use nalgebra::{Cholesky, Matrix6, Vector6, U6};
 
 /// Mass matrix and bias torques `C qd + g + friction` at one state.
@@ -19,10 +19,11 @@ pub struct DynTerms {
 
 impl DynTerms {
     #[inline]
-    pub fn new(model: &DynModel, b: &Bodies, qd: &Vector6<f64>) -> Self {
-        let mass = mass_matrix_bodies(b);
-        let bias =
-            rnea_bodies(b, &model.gravity, qd, &Vector6::zeros()) + model.friction.torque(qd);
+    pub fn new(model: &DynModel, q: &Vector6<f64>, qd: &Vector6<f64>) -> Self {
+        let x = JointFrames::new(model.dh(), q);
+        let mass = mass_matrix_frames(model, &x);
+        let bias = rnea_frames(model, &x, &model.gravity, qd, &Vector6::zeros())
+            + model.friction.torque(qd);
         DynTerms { mass, bias }
     }
 
@@ -42,7 +43,7 @@ pub fn forward_dynamics(
     qd: &Vector6<f64>,
     tau: &Vector6<f64>,
 ) -> Option<Vector6<f64>> {
-    DynTerms::new(model, &model.bodies(q), qd).acceleration(tau)
+    DynTerms::new(model, q, qd).acceleration(tau)
 }
 
 #[cfg(test)]

@@ -61,8 +61,7 @@ fn derivative(
     s: &State,
     tau: &Vector6<f64>,
 ) -> Option<(Vector6<f64>, Vector6<f64>)> {
-    let b = model.bodies(&s.q);
-    let qdd = DynTerms::new(model, &b, &s.qd).acceleration(tau)?;
+    let qdd = DynTerms::new(model, &s.q, &s.qd).acceleration(tau)?;
     Some((s.qd, qdd))
 }
 

@@ -1,5 +1,7 @@
-//! Rigid-body dynamics of the arm, in the base frame with spatial vectors (see
-//! [`super::spatial`]): one file per algorithm, as in Pinocchio.
+//! Rigid-body dynamics of the arm with spatial vectors (see [`super::spatial`]): one file per
+//! algorithm, as in Pinocchio. Newton-Euler and the composite-rigid-body algorithm run in the
+//! joint frames ([`JointFrames`]), as Featherstone and Pinocchio write them; the Coriolis matrix
+//! and the energies in the base frame ([`Bodies`]).
 //!
 //! - [`rnea`]: inverse dynamics by the recursive Newton-Euler algorithm, and gravity torques;
 //! - [`crba`]: the joint-space inertia matrix by the composite-rigid-body algorithm;
@@ -10,8 +12,9 @@
 //!   stability bound;
 //! - [`dopri5`]: error-controlled Dormand-Prince 5(4) with a PI step-size controller.
 //!
-//! [`DynModel`] is the constant model (robot, payload, gravity, friction); [`Bodies`] holds the
-//! per-call kinematic quantities every algorithm starts from.
+//! [`DynModel`] is the constant model (robot, payload, gravity, friction, and each link's spatial
+//! inertia in its joint frame); [`JointFrames`] and [`Bodies`] hold the per-call kinematic
+//! quantities the algorithms start from.
 
 pub mod coriolis;
 pub mod crba;
@@ -21,9 +24,9 @@ pub mod forward;
 pub mod integrator;
 pub mod rnea;
 
-use super::fk::ChainFrames;
+use super::fk::{ChainFrames, JointTrig};
 use super::params::{DhTable, Friction, LinkInertial, Payload, Robot};
-use super::spatial::{parallel_axis, Inertia, Motion};
+use super::spatial::{parallel_axis, Inertia, JointStep, Motion, Twist};
 use nalgebra::{Matrix3, Vector3, Vector6};
 
 /// The constant dynamic model: robot, payload (merged into link 6), gravity, friction.
@@ -35,6 +38,9 @@ pub struct DynModel {
     pub friction: Friction,
     /// Link inertial data with the payload merged into link 6.
     pub links: [LinkInertial; 6],
+    /// Spatial inertia of link j in joint frame j (see [`JointStep`]), about its origin: constant,
+    /// since link j turns with that frame.
+    pub joint_inertia: [Inertia; 6],
 }
 
 /// Link 6 plus a point mass at `payload.com` (flange frame = link 6 frame).
@@ -50,6 +56,16 @@ fn merge_payload(link: &LinkInertial, payload: &Payload) -> LinkInertial {
     LinkInertial { mass, com, inertia }
 }
 
+/// Link j's spatial inertia in joint frame j: DH frame j+1 sits at `(a, 0, d)` in it, turned by
+/// `Rx(alpha)`.
+fn joint_frame_inertia(dh: &DhTable, j: usize, link: &LinkInertial) -> Inertia {
+    let (sa, ca) = (dh.sin_alpha[j], dh.cos_alpha[j]);
+    let rx = Matrix3::new(1.0, 0.0, 0.0, 0.0, ca, -sa, 0.0, sa, ca);
+    let row = &dh.rows[j];
+    let com = Vector3::new(row.a, 0.0, row.d) + rx * link.com;
+    Inertia::from_body(link.mass, &com, &(rx * link.inertia * rx.transpose()))
+}
+
 impl DynModel {
     pub fn new(robot: Robot, payload: Payload, gravity: Vector3<f64>, friction: Friction) -> Self {
         let mut m = DynModel {
@@ -58,6 +74,7 @@ impl DynModel {
             gravity,
             friction,
             links: robot.links,
+            joint_inertia: [Inertia::default(); 6],
         };
         m.set_payload(payload);
         m
@@ -77,6 +94,8 @@ impl DynModel {
         self.payload = payload;
         self.links = self.robot.links;
         self.links[5] = merge_payload(&self.robot.links[5], &payload);
+        let dh = self.robot.dh;
+        self.joint_inertia = std::array::from_fn(|j| joint_frame_inertia(&dh, j, &self.links[j]));
     }
 
     pub fn dh(&self) -> &DhTable {
@@ -87,6 +106,39 @@ impl DynModel {
     #[inline]
     pub fn bodies(&self, q: &Vector6<f64>) -> Bodies {
         Bodies::new(self, q)
+    }
+}
+
+/// Per call: the coordinate changes between successive joint frames, `step[0]` from the base
+/// to joint frame 0, `step[j]` from joint frame j-1 to joint frame j. Only the six sines and
+/// cosines are computed; no base-frame pose, rotated inertia or twist.
+#[derive(Clone, Copy, Debug)]
+pub struct JointFrames {
+    pub step: [JointStep; 6],
+}
+
+impl JointFrames {
+    #[inline]
+    pub fn new(dh: &DhTable, q: &Vector6<f64>) -> Self {
+        let trig = JointTrig::new(dh, q);
+        let step = std::array::from_fn(|j| {
+            let (a, d, twist) = match j.checked_sub(1) {
+                Some(p) => (
+                    dh.rows[p].a,
+                    dh.rows[p].d,
+                    Twist::new(dh.sin_alpha[p], dh.cos_alpha[p]),
+                ),
+                None => (0.0, 0.0, Twist::None),
+            };
+            JointStep {
+                a,
+                d,
+                twist,
+                s: trig.s[j],
+                c: trig.c[j],
+            }
+        });
+        JointFrames { step }
     }
 }
 
