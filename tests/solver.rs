@@ -52,7 +52,8 @@ fn digest(id: &str, reals: &[(&str, f64)], integers: &[(&str, i32)]) -> String {
 
 /// Golden digests of the fixed-RK4 plant, first computed before the error-controlled solver was
 /// added (commit 92b103c) and recomputed whenever the dynamics' rounding changed on purpose
-/// (Newton-Euler and CRBA in joint frames): solver 1 must reproduce them bit for bit.
+/// (Newton-Euler and CRBA in joint frames, the Coriolis matrix by fewer products): solver 1
+/// must reproduce them bit for bit.
 #[test]
 fn solver_1_is_the_fixed_rk4_of_before_bit_for_bit() {
     let loaded: &[(&str, f64)] = &[
@@ -77,7 +78,7 @@ fn solver_1_is_the_fixed_rk4_of_before_bit_for_bit() {
         (
             "UR10e",
             &[],
-            "ebd99e1fe6d54c14ac661dab465d1826b12855c1b4cefc64fc30e2e5dfd26f84",
+            "5fce223c500922cd1d6ddf8f6fdf09bb76589eec4f6c3f916d1f332c44fa84e4",
         ),
     ];
     let mut failed = Vec::new();

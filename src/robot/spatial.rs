@@ -108,6 +108,22 @@ impl Force {
             lin: self.lin + o.lin,
         }
     }
+
+    #[inline]
+    pub fn sub(&self, o: &Force) -> Force {
+        Force {
+            ang: self.ang - o.ang,
+            lin: self.lin - o.lin,
+        }
+    }
+
+    #[inline]
+    pub fn scale(&self, k: f64) -> Force {
+        Force {
+            ang: self.ang * k,
+            lin: self.lin * k,
+        }
+    }
 }
 
 /// A spatial inertia about the origin of its coordinates (the base origin, or a joint frame's):
@@ -360,12 +376,21 @@ impl JointStep {
 
 /// The time derivative of one body's spatial inertia (base frame) while it moves with twist `v`:
 /// `dI/dt = (v x*) I - I (v x)`, in the same three-parameter form (zero mass rate).
+///
+/// Speed: the rotational part `[w]x ic - ic [w]x` is `S + S^T` with `S = [w]x ic` (`ic` is
+/// symmetric), three cross products instead of two 3x3 products: Coriolis matrix 9327 -> 8660
+/// instructions per call.
 #[inline]
 pub fn inertia_rate(m: f64, c: &Vector3<f64>, ic: &Matrix3<f64>, v: &Motion) -> Inertia {
-    let w = v.ang.cross_matrix();
+    let w = &v.ang;
     let c_dot = v.point_velocity(c);
     let cd_c = c_dot.dot(c);
-    let ic_dot = w * ic - ic * w;
+    let s = Matrix3::from_columns(&[
+        w.cross(&ic.column(0)),
+        w.cross(&ic.column(1)),
+        w.cross(&ic.column(2)),
+    ]);
+    let ic_dot = s + s.transpose();
     let pa_dot =
         Matrix3::from_diagonal_element(2.0 * cd_c) - c_dot * c.transpose() - c * c_dot.transpose();
     Inertia {
