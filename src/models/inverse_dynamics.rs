@@ -111,7 +111,7 @@ impl Model for InverseDynamics {
             v.vector::<6>(l.qdd),
         );
         let m = &self.model;
-        let x = JointFrames::new(m.dh(), &q);
+        let x = JointFrames::new(m, &q);
         let zero = Vector6::zeros();
         v.set_vector(
             l.tau,

@@ -34,7 +34,7 @@ pub fn mass_matrix_frames(model: &DynModel, x: &JointFrames) -> Matrix6<f64> {
 
 /// `M(q)`.
 pub fn mass_matrix(model: &DynModel, q: &Vector6<f64>) -> Matrix6<f64> {
-    mass_matrix_frames(model, &JointFrames::new(model.dh(), q))
+    mass_matrix_frames(model, &JointFrames::new(model, q))
 }
 #[cfg(test)]
 mod tests {

@@ -20,7 +20,7 @@ pub struct DynTerms {
 impl DynTerms {
     #[inline]
     pub fn new(model: &DynModel, q: &Vector6<f64>, qd: &Vector6<f64>) -> Self {
-        let x = JointFrames::new(model.dh(), q);
+        let x = JointFrames::new(model, q);
         let mass = mass_matrix_frames(model, &x);
         let bias = rnea_frames(model, &x, &model.gravity, qd, &Vector6::zeros())
             + model.friction.torque(qd);
