@@ -18,7 +18,10 @@ use crate::robot::spatial::{Force, Motion};
 use nalgebra::{Vector3, Vector6};
 
 /// Rigid-body inverse dynamics `M qdd + C qd + g` (no friction) at the joint frames `x`.
-#[inline]
+// Speed: out of line. Inlined with `mass_matrix_frames` into the forward dynamics of each RK4 stage, an
+// RK4 substep took 0.90-0.915 of the base-frame code's time instead of 0.87-0.89 (the same
+// instructions; A/B of both in one process, 5 runs each).
+#[inline(never)]
 pub fn rnea_frames(
     model: &DynModel,
     x: &JointFrames,
