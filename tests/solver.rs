@@ -52,8 +52,8 @@ fn digest(id: &str, reals: &[(&str, f64)], integers: &[(&str, i32)]) -> String {
 
 /// Golden digests of the fixed-RK4 plant, first computed before the error-controlled solver was
 /// added (commit 92b103c) and recomputed whenever the dynamics' rounding changed on purpose
-/// (Newton-Euler and CRBA in joint frames, the Coriolis matrix by fewer products): solver 1
-/// must reproduce them bit for bit.
+/// (Newton-Euler and CRBA in joint frames, the Coriolis matrix by fewer products, the L D L^T
+/// solve): solver 1 must reproduce them bit for bit.
 #[test]
 fn solver_1_is_the_fixed_rk4_of_before_bit_for_bit() {
     let loaded: &[(&str, f64)] = &[
@@ -68,17 +68,17 @@ fn solver_1_is_the_fixed_rk4_of_before_bit_for_bit() {
         (
             "UR10e_Dynamics",
             &[],
-            "2aa6af3de7c64f20bfdcc8032e3e2a33df9370fbdecb051ae22c839094faf087",
+            "9875b5607381aadf315dfe61612237ebc463a5d279418b0d6e89080f941d2961",
         ),
         (
             "UR10e_Dynamics",
             loaded,
-            "1a836b720e939ccfe5ac989589eb0ac90302cc5cbece927898e445d939f7d5b5",
+            "7f1936c997b3ce66bbcf9b523244c6b4335806cc69ce32dd7d90345fe6565bbc",
         ),
         (
             "UR10e",
             &[],
-            "5fce223c500922cd1d6ddf8f6fdf09bb76589eec4f6c3f916d1f332c44fa84e4",
+            "b2cf3a2f4dec18941ddba5d02040c6c805164d57f21076325bfdd448f1a275b9",
         ),
     ];
     let mut failed = Vec::new();

@@ -1,14 +1,14 @@
 //! Forward dynamics: `qdd = M(q)^-1 (tau - C(q, qd) qd - g(q) - friction(qd))`.
 //!
-//! The mass matrix by CRBA and the bias by one RNEA pass share the same kinematics; the solve is
-//! a 6x6 Cholesky factorisation on the stack. For six joints this is as fast as the
+//! The mass matrix by CRBA and the bias by one RNEA pass share the same joint frames; the solve
+//! is a 6x6 `L D L^T` factorisation on the stack. For six joints this is as fast as the
 //! articulated-body algorithm and exact to rounding, and it also gives `M` for the energy and
 //! the observer.
 
 use super::crba::mass_matrix_frames;
 use super::rnea::rnea_frames;
 use super::{DynModel, JointFrames};
-use nalgebra::{Cholesky, Matrix6, Vector6, U6};
+use nalgebra::{Matrix6, Vector6};
 
 /// Mass matrix and bias torques `C qd + g + friction` at one state.
 #[derive(Clone, Copy, Debug)]
@@ -31,9 +31,59 @@ impl DynTerms {
     /// positive definite (a corrupted state).
     #[inline]
     pub fn acceleration(&self, tau: &Vector6<f64>) -> Option<Vector6<f64>> {
-        let chol: Cholesky<f64, U6> = Cholesky::new(self.mass)?;
-        Some(chol.solve(&(tau - self.bias)))
+        solve_ldlt(&self.mass, &(tau - self.bias))
     }
+}
+
+/// `x` with `M x = b` for a symmetric positive definite `M`, by `M = L D L^T` (`L` unit lower
+/// triangular, `D` diagonal); `None` unless every pivot is positive.
+///
+/// Speed: no square roots, and the triangular solves multiply by the pivots' reciprocals
+/// instead of dividing (nalgebra's `Cholesky` divides twice per row), which shortens the chain
+/// from `M` to `qdd` that each RK4 stage waits for: an RK4 substep took 0.79-0.80 of the
+/// base-frame code's time instead of 0.87-0.89 (A/B of both in one process, 6 runs each),
+/// although it executes more instructions (RK4 substep 21137 -> 22877).
+#[inline]
+fn solve_ldlt(m: &Matrix6<f64>, b: &Vector6<f64>) -> Option<Vector6<f64>> {
+    // In place: L below the diagonal, D on it.
+    let mut l = *m;
+    let mut inv_d = [0.0; 6];
+    for j in 0..6 {
+        // ld[k] = L_jk D_k.
+        let mut ld = [0.0; 6];
+        for k in 0..j {
+            ld[k] = l[(j, k)] * l[(k, k)];
+            l[(j, j)] -= l[(j, k)] * ld[k];
+        }
+        let pivot = l[(j, j)];
+        if pivot.is_nan() || pivot <= 0.0 {
+            return None;
+        }
+        inv_d[j] = 1.0 / pivot;
+        for i in j + 1..6 {
+            let mut s = l[(i, j)];
+            for k in 0..j {
+                s -= l[(i, k)] * ld[k];
+            }
+            l[(i, j)] = s * inv_d[j];
+        }
+    }
+    // L y = b, then D z = y, then L^T x = z.
+    let mut x = *b;
+    for i in 0..6 {
+        for k in 0..i {
+            x[i] -= l[(i, k)] * x[k];
+        }
+    }
+    for i in 0..6 {
+        x[i] *= inv_d[i];
+    }
+    for i in (0..6).rev() {
+        for k in i + 1..6 {
+            x[i] -= l[(k, i)] * x[k];
+        }
+    }
+    Some(x)
 }
 
 /// `qdd` for joint torques `tau` (motor plus external).
