@@ -426,4 +426,54 @@ mod tests {
         let got = inertia_rate(m, &c, &ic, &v).apply(&u);
         assert!((got.ang - expect.ang).norm() < 1e-14 && (got.lin - expect.lin).norm() < 1e-14);
     }
+
+    /// Every twist, quarter turns and a general angle: the coordinate changes equal the
+    /// explicit `R = Rx(alpha) Rz(theta)`, `p = (a, 0, d)` ones, and the inertia carried to the
+    /// parent is `X^T I X`.
+    #[test]
+    fn joint_step_equals_the_explicit_transforms() {
+        let (s, c) = (0.6_f64.sin(), 0.6_f64.cos());
+        for (sa, ca) in [
+            (0.0, 1.0),
+            (1.0, 0.0),
+            (-1.0, 0.0),
+            (0.3_f64.sin(), 0.3_f64.cos()),
+        ] {
+            let step = JointStep {
+                a: -0.61,
+                d: 0.17,
+                twist: Twist::new(sa, ca),
+                s,
+                c,
+            };
+            let rx = Matrix3::new(1.0, 0.0, 0.0, 0.0, ca, -sa, 0.0, sa, ca);
+            let rz = Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0);
+            let (r, p) = (rx * rz, Vector3::new(-0.61, 0.0, 0.17));
+            let m = Motion {
+                ang: Vector3::new(0.4, -1.0, 0.3),
+                lin: Vector3::new(0.1, 0.2, -0.5),
+            };
+            let child = step.motion_to_child(&m);
+            let want = Motion {
+                ang: r.transpose() * m.ang,
+                lin: r.transpose() * (m.lin + m.ang.cross(&p)),
+            };
+            assert!((child.ang - want.ang).norm() < 1e-15);
+            assert!((child.lin - want.lin).norm() < 1e-15);
+            let f = Force {
+                ang: Vector3::new(-0.2, 0.5, 0.9),
+                lin: Vector3::new(0.7, -0.3, 0.2),
+            };
+            let parent = step.force_to_parent(&f);
+            assert!((parent.lin - r * f.lin).norm() < 1e-15);
+            assert!((parent.ang - (r * f.ang + p.cross(&(r * f.lin)))).norm() < 1e-15);
+            let ic = Matrix3::new(0.2, 0.01, -0.02, 0.01, 0.3, 0.03, -0.02, 0.03, 0.25);
+            let body = Inertia::from_body(2.5, &Vector3::new(0.3, -0.1, 0.7), &ic);
+            let carried = step.inertia_to_parent(&body);
+            let got = carried.apply(&m);
+            let want = step.force_to_parent(&body.apply(&step.motion_to_child(&m)));
+            assert!((got.ang - want.ang).norm() < 1e-14 && (got.lin - want.lin).norm() < 1e-14);
+            assert_eq!(carried.i_o, carried.i_o.transpose());
+        }
+    }
 }
