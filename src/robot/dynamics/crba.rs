@@ -12,8 +12,9 @@ use nalgebra::{Matrix6, Vector6};
 
 /// `M` at the joint frames `x`; exactly symmetric (each entry computed once and mirrored).
 // Speed: out of line. Inlined with `rnea_frames` into the forward dynamics of each RK4 stage, an
-// RK4 substep took 0.90-0.915 of the base-frame code's time instead of 0.87-0.89 (the same
-// instructions; A/B of both in one process, 5 runs each).
+// RK4 substep took 0.86-0.89 of the base-frame code's time instead of 0.78-0.80 (about the same
+// instructions; A/B of both in one process, 5 runs each; 0.90-0.915 instead of 0.87-0.89 with
+// nalgebra's Cholesky solve).
 #[inline(never)]
 pub fn mass_matrix_frames(model: &DynModel, x: &JointFrames) -> Matrix6<f64> {
     let mut m = Matrix6::zeros();
