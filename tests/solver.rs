@@ -50,8 +50,10 @@ fn digest(id: &str, reals: &[(&str, f64)], integers: &[(&str, i32)]) -> String {
     hash.finalize().iter().map(|b| format!("{b:02x}")).collect()
 }
 
-/// Golden digests computed with the fixed-RK4 plant before the error-controlled solver was
-/// added (commit 92b103c): solver 1 must reproduce them bit for bit.
+/// Golden digests of the fixed-RK4 plant, first computed before the error-controlled solver was
+/// added (commit 92b103c) and recomputed whenever the dynamics' rounding changed on purpose
+/// (Newton-Euler and CRBA in joint frames, the Coriolis matrix by fewer products, the L D L^T
+/// solve): solver 1 must reproduce them bit for bit.
 #[test]
 fn solver_1_is_the_fixed_rk4_of_before_bit_for_bit() {
     let loaded: &[(&str, f64)] = &[
@@ -66,17 +68,17 @@ fn solver_1_is_the_fixed_rk4_of_before_bit_for_bit() {
         (
             "UR10e_Dynamics",
             &[],
-            "371292ebb532e8920891646a560201cdab08fece67b0d57db3e0dad687e43169",
+            "9875b5607381aadf315dfe61612237ebc463a5d279418b0d6e89080f941d2961",
         ),
         (
             "UR10e_Dynamics",
             loaded,
-            "22116d3d180d196dee62d5907048e28adba7689a2512eff780999f379024e736",
+            "7f1936c997b3ce66bbcf9b523244c6b4335806cc69ce32dd7d90345fe6565bbc",
         ),
         (
             "UR10e",
             &[],
-            "44364aae3b39df527b2cbc4a1be3e4fbefa51bd4d76c96aa6a83da0046b6cc22",
+            "b2cf3a2f4dec18941ddba5d02040c6c805164d57f21076325bfdd448f1a275b9",
         ),
     ];
     let mut failed = Vec::new();
