@@ -52,9 +52,8 @@ fn fmu_step(f: &mut Session) {
 fn maths_step(model: &DynModel, s: &State) -> State {
     let tau = Vector6::zeros();
     let next = advance(model, black_box(s), &tau, 1e-3, 1e-3).unwrap();
-    let b = model.bodies(&next.q);
-    let qdd = DynTerms::new(model, &b, &next.qd).acceleration(&tau);
-    black_box((qdd, energy::total_of(model, &b, &next.qd)));
+    let qdd = DynTerms::new(model, &next.q, &next.qd).acceleration(&tau);
+    black_box((qdd, energy::total(model, &next.q, &next.qd)));
     next
 }
 

@@ -6,9 +6,8 @@ use super::variables::{Builder, Group, Shape, Values};
 use super::Log;
 use crate::robot::dynamics::dopri5::{self, Fsal, Settings, StepControl};
 use crate::robot::dynamics::energy;
-use crate::robot::dynamics::forward::DynTerms;
 use crate::robot::dynamics::integrator::{advance, friction_step_limits, substep_count, State};
-use crate::robot::dynamics::{Bodies, DynModel};
+use crate::robot::dynamics::DynModel;
 use nalgebra::Vector6;
 
 /// Largest initial joint speed (rad/s): about 30 times the UR10e's fastest joint (pi rad/s).
@@ -332,19 +331,12 @@ impl Plant {
         v.vector::<6>(i.tau) + v.vector::<6>(i.tau_ext)
     }
 
-    /// The torque-independent dynamics at the current state (computed once per state), from
-    /// `bodies` at the state's `q` when given.
-    fn terms(&mut self, bodies: Option<&Bodies>) -> Fsal {
+    /// The torque-independent dynamics at the current state (computed once per state).
+    fn terms(&mut self) -> Fsal {
         match self.fsal {
             Some(f) if f.is_for(&self.state) => f,
             _ => {
-                let f = match bodies {
-                    Some(b) => Fsal {
-                        state: self.state,
-                        terms: DynTerms::new(&self.model, b, &self.state.qd),
-                    },
-                    None => Fsal::new(&self.model, &self.state),
-                };
+                let f = Fsal::new(&self.model, &self.state);
                 self.fsal = Some(f);
                 f
             }
@@ -352,12 +344,8 @@ impl Plant {
     }
 
     pub fn evaluate(&mut self, i: &PlantInputs, o: &PlantOutputs, v: &mut Values) {
-        // One set of bodies for the dynamics and the energy, the same bits as each its own
-        // (measured: a UR10e_Dynamics step with solver 1 computed three, 6700 of its 49 800
-        // instructions more).
-        let bodies = self.model.bodies(&self.state.q);
         let qdd = self
-            .terms(Some(&bodies))
+            .terms()
             .terms
             .acceleration(&Self::total_torque(i, v))
             .unwrap_or_else(|| Vector6::repeat(f64::NAN));
@@ -365,7 +353,7 @@ impl Plant {
         v.set_vector(o.q, &s.q);
         v.set_vector(o.qd, &s.qd);
         v.set_vector(o.qdd, &qdd);
-        v.set_scalar(o.energy, energy::total_of(&self.model, &bodies, &s.qd));
+        v.set_scalar(o.energy, energy::total(&self.model, &s.q, &s.qd));
     }
 
     /// Advance by `h` with the chosen solver and report its substeps in `solver_steps`; on
@@ -428,7 +416,7 @@ impl Plant {
     /// (mass matrix and bias torques, cached per state, and a Cholesky solve).
     pub fn derivatives(&mut self, i: &PlantInputs, v: &Values, dx: &mut [f64]) {
         let qdd = self
-            .terms(None)
+            .terms()
             .terms
             .acceleration(&Self::total_torque(i, v))
             .unwrap_or_else(|| Vector6::repeat(f64::NAN));

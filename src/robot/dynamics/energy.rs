@@ -26,14 +26,11 @@ fn potential_of(model: &DynModel, b: &Bodies) -> f64 {
         .sum()
 }
 
+/// Kinetic plus potential energy, from one set of bodies for both terms (the same bits as each
+/// its own, about 3400 instructions less).
 pub fn total(model: &DynModel, q: &Vector6<f64>, qd: &Vector6<f64>) -> f64 {
-    total_of(model, &model.bodies(q), qd)
-}
-
-/// [`total`] with the bodies at `q` already at hand (the same bits; [`total`] itself builds them
-/// once for both terms, about 3400 instructions less than one each).
-pub fn total_of(model: &DynModel, b: &Bodies, qd: &Vector6<f64>) -> f64 {
-    kinetic_of(b, qd) + potential_of(model, b)
+    let b = model.bodies(q);
+    kinetic_of(&b, qd) + potential_of(model, &b)
 }
 
 #[cfg(test)]
