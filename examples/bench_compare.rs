@@ -116,6 +116,8 @@ fn write(dir: &str, n: usize) {
     let mut states = Vec::with_capacity(n * 24 * 8);
     let mut ours = Vec::new();
     let tool = Frame::identity();
+    // The frames and the Jacobian come from the in-place forms that `time` times.
+    let mut kin = TcpKinematics::new(m.dh(), &Vector6::zeros(), &tool);
     for k in 0..n {
         let q = rng.vec(std::f64::consts::PI);
         let qd = rng.vec(2.0);
@@ -131,12 +133,11 @@ fn write(dir: &str, n: usize) {
         // Per checked state: 6 link frames (R row-major, p), flange J (6x6 row-major), rnea, g,
         // M, C (row-major), qdd of forward dynamics, the RK4 substep (q, qd), IK (count, then
         // 8 solutions, zeros where invalid).
-        let chain = ChainFrames::new(m.dh(), &q);
-        for f in &chain.frames[1..] {
+        kin.set(m.dh(), &q, &tool);
+        for f in &kin.chain.frames[1..] {
             put(&mut ours, (0..9).map(|i| f.rot[(i / 3, i % 3)]));
             put(&mut ours, f.pos.iter().copied());
         }
-        let kin = TcpKinematics::new(m.dh(), &q, &tool);
         put(&mut ours, (0..36).map(|i| kin.jacobian[(i / 6, i % 6)]));
         put(&mut ours, rnea(&m, &q, &qd, &qdd).iter().copied());
         put(&mut ours, gravity_torque(&m, &q).iter().copied());
@@ -192,13 +193,23 @@ fn time(dir: &str, only: Option<&str>) {
         .iter()
         .map(|s| *ChainFrames::new(m.dh(), &s.q).flange())
         .collect();
+    // FK and FK + Jacobian write into a workspace, as Pinocchio's do into its Data.
+    let mut kin = TcpKinematics::new(m.dh(), &Vector6::zeros(), &tool);
+    let mut chain = kin.chain;
     let mut k = 0;
     let rows: Vec<(&str, f64)> = vec![
-        ("fk", sweep(pool("fk"), |s| ChainFrames::new(m.dh(), &s.q))),
+        (
+            "fk",
+            sweep(pool("fk"), |s| {
+                chain.set(m.dh(), &s.q);
+                black_box(&chain);
+            }),
+        ),
         (
             "fk+jacobian",
             sweep(pool("fk+jacobian"), |s| {
-                TcpKinematics::new(m.dh(), &s.q, &tool)
+                kin.set(m.dh(), &s.q, &tool);
+                black_box(&kin);
             }),
         ),
         (

@@ -153,6 +153,19 @@ impl ChainFrames {
         Self::from_trig(dh, trig)
     }
 
+    /// [`ChainFrames::new`] in place, for a caller that keeps the frames as a workspace (as
+    /// Pinocchio's `Data`).
+    ///
+    /// Speed: returning the 768 bytes of frames and sines by value makes the caller copy them
+    /// (about 160 instructions of memcpy per call where the result is stored).
+    #[inline]
+    pub fn set(&mut self, dh: &DhTable, q: &Vector6<f64>) {
+        self.trig = JointTrig::new(dh, q);
+        for i in 0..6 {
+            self.frames[i + 1] = next_frame(dh, i, &self.frames[i], self.trig.s[i], self.trig.c[i]);
+        }
+    }
+
     #[inline]
     pub fn from_trig(dh: &DhTable, trig: JointTrig) -> Self {
         // Speed: built in place in the returned value, which saves a copy of the seven frames

@@ -69,6 +69,15 @@ impl TcpKinematics {
         k
     }
 
+    /// [`TcpKinematics::new`] in place, for a caller that keeps it as a workspace (as
+    /// Pinocchio's `Data`): no copy of its 1.1 KB (see [`ChainFrames::set`]).
+    #[inline]
+    pub fn set(&mut self, dh: &DhTable, q: &Vector6<f64>, tool: &Frame) {
+        self.chain.set(dh, q);
+        self.tcp = self.chain.flange().compose(tool);
+        self.jacobian = jacobian_at(&self.chain, &self.tcp.pos);
+    }
+
     pub fn jdot_qd(&self, qd: &Vector6<f64>) -> Vector6<f64> {
         jdot_qd_at(&self.chain, &self.tcp.pos, qd)
     }
@@ -166,6 +175,27 @@ mod tests {
             }
         }
         assert!(worst < 1e-8, "worst {worst}");
+    }
+
+    #[test]
+    fn in_place_forms_give_the_same_values() {
+        let dh = DhTable::ur10e();
+        let mut rng = Rng::new(14);
+        let tool = tool();
+        let mut kin = TcpKinematics::new(&dh, &Vector6::zeros(), &tool);
+        let mut chain = kin.chain;
+        for _ in 0..1000 {
+            let q = random_q(&mut rng);
+            let fresh = TcpKinematics::new(&dh, &q, &tool);
+            kin.set(&dh, &q, &tool);
+            chain.set(&dh, &q);
+            for (a, b) in [(&kin.chain, &fresh.chain), (&chain, &fresh.chain)] {
+                assert_eq!(a.frames, b.frames);
+                assert_eq!((a.trig.s, a.trig.c), (b.trig.s, b.trig.c));
+            }
+            assert_eq!(kin.tcp, fresh.tcp);
+            assert_eq!(kin.jacobian, fresh.jacobian);
+        }
     }
 
     #[test]
