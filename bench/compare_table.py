@@ -96,7 +96,9 @@ def main():
     for v, t in zip(y, table):
         if t[4] is not None:
             ax.plot([t[4], t[4]], [v - 0.4, v + 0.4], color="black", lw=2)
-        ax.text(t[3] + 0.02, v, f"{t[3]:.2f}  ({t[1]:.0f} / {t[2]:.0f} ns)", va="center", fontsize=8)
+        # (The label right of both the bar and the target tick, so that neither hides it.)
+        ax.text(max(t[3], t[4] or 0.0) + 0.02, v, f"{t[3]:.2f}  ({t[1]:.0f} / {t[2]:.0f} ns)",
+                va="center", fontsize=8)
     ax.axvline(1.0, color="grey", lw=0.8, ls="--")
     ax.set_yticks(y)
     ax.set_yticklabels([f"{t[0]}" for t in table])
