@@ -37,6 +37,18 @@ pub enum Phase {
 }
 
 impl Phase {
+    const ALL: [Phase; 9] = [
+        Phase::Instantiated,
+        Phase::InitializationMode,
+        Phase::StepComplete,
+        Phase::StepFailed,
+        Phase::Terminated,
+        Phase::Error,
+        Phase::Fatal,
+        Phase::EventMode,
+        Phase::ContinuousTimeMode,
+    ];
+
     fn from_code(c: u8) -> Option<Phase> {
         Some(match c {
             0 => Phase::Instantiated,
@@ -326,17 +338,10 @@ struct Access {
 
 impl Access {
     fn of(v: &VarDecl) -> Access {
-        let phases = [
-            Phase::Instantiated,
-            Phase::InitializationMode,
-            Phase::StepComplete,
-            Phase::EventMode,
-            Phase::ContinuousTimeMode,
-        ];
         Access {
             ty: v.ty,
             parameter: v.causality == Causality::Parameter,
-            settable: phases
+            settable: Phase::ALL
                 .iter()
                 .filter(|&&p| settable_in(v, p))
                 .fold(0, |bits, &p| bits | 1 << p as u16),
@@ -1151,16 +1156,6 @@ mod tests {
     /// every model in every state a set may reach, at the ends of its range and beyond them.
     #[test]
     fn fast_path_of_set_agrees_with_the_full_check() {
-        let phases = [
-            Phase::Instantiated,
-            Phase::InitializationMode,
-            Phase::StepComplete,
-            Phase::EventMode,
-            Phase::ContinuousTimeMode,
-            Phase::StepFailed,
-            Phase::Terminated,
-            Phase::Error,
-        ];
         let mut fast = 0;
         for info in all_infos() {
             for v in &info.variables {
@@ -1181,7 +1176,7 @@ mod tests {
                 for end in [v.min, v.max].into_iter().flatten() {
                     xs.extend([end, end.next_up(), end.next_down()]);
                 }
-                for &p in &phases {
+                for &p in &Phase::ALL {
                     for &x in &xs {
                         let full = settable_in(v, p) && check_value(v, x).is_ok();
                         let at_once = a.accepts_at_once(p, x);
