@@ -26,6 +26,10 @@ def test_logging_goes_to_the_callback_only(capfd, instances):
     """Warnings, errors and discards reach the master's logger with declared categories and the
     master's componentEnvironment; nothing is printed to stdout / stderr."""
     capfd.readouterr()
+    # Only this test's calls: fmpy's logger proxy is one per process, so logs of other tests'
+    # FMUs instantiated with other callbacks (test_container's, whose environment is NULL) can
+    # reach this callback too.
+    ENV_SEEN.clear()
     ik = instances(load_model("UR10e_IK"), inputs={"x": 5.0})
     ik.vec("q")                                       # unreachable: a warning
     dyn = instances(load_model("UR10e_Dynamics"), params={"step_max": 1e-7})
