@@ -102,6 +102,17 @@ fn bench(c: &mut Criterion) {
     cycle(c, "fk + jacobian", &p, |s| {
         TcpKinematics::new(&dh, &s.q, &tool)
     });
+    // The in-place forms (a workspace, as bench/compare.sh times them against Pinocchio's Data).
+    let mut kin = TcpKinematics::new(&dh, &p[0].q, &tool);
+    let mut chain = kin.chain;
+    cycle(c, "fk (all frames), in place", &p, |s| {
+        chain.set(&dh, &s.q);
+        black_box(&chain);
+    });
+    cycle(c, "fk + jacobian, in place", &p, |s| {
+        kin.set(&dh, &s.q, &tool);
+        black_box(&kin);
+    });
     cycle(c, "ik (all 8 solutions, verified)", &p, |s| {
         ik::solve(&dh, &s.target, &tool, &s.q)
     });
