@@ -5,12 +5,15 @@
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use nalgebra::Vector6;
-use std::ffi::CString;
-use ur10e_fmu::fmi::exports::*;
-use ur10e_fmu::fmi::ffi::{fmi2CallbackFunctions, fmi2EventInfo, fmi2ModelExchange, fmi2Status};
+use ur10e_fmu::fmi::exports::{fmi2GetDerivatives, fmi2SetContinuousStates, fmi2SetTime};
+use ur10e_fmu::fmi::ffi::fmi2Status;
 use ur10e_fmu::models::all_infos;
 use ur10e_fmu::robot::dynamics::forward::forward_dynamics;
 use ur10e_fmu::robot::dynamics::DynModel;
+
+#[path = "../tests/inproc/mod.rs"]
+mod inproc;
+use inproc::Session;
 
 const OK: fmi2Status = fmi2Status::fmi2OK;
 
@@ -43,33 +46,10 @@ fn bench(c: &mut Criterion) {
         .into_iter()
         .find(|i| i.identifier == "UR10e_Dynamics")
         .unwrap();
-    let name = CString::new("bench").unwrap();
-    let guid = CString::new(info.guid.clone()).unwrap();
-    let cb = fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
     let pool = states();
-    unsafe {
-        let comp = fmi2Instantiate(
-            name.as_ptr(),
-            fmi2ModelExchange,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &cb,
-            0,
-            0,
-        );
-        assert!(!comp.is_null());
-        assert_eq!(fmi2SetupExperiment(comp, 0, 0.0, 0.0, 0, 0.0), OK);
-        assert_eq!(fmi2EnterInitializationMode(comp), OK);
-        assert_eq!(fmi2ExitInitializationMode(comp), OK);
-        let mut e = std::mem::zeroed::<fmi2EventInfo>();
-        assert_eq!(fmi2NewDiscreteStates(comp, &mut e), OK);
-        assert_eq!(fmi2EnterContinuousTimeMode(comp), OK);
+    {
+        let f = Session::start_model_exchange(info);
+        let comp = f.c;
         let mut dx = [0.0; 12];
         let mut k = 0usize;
         let mut t = 0.0;
@@ -80,9 +60,12 @@ fn bench(c: &mut Criterion) {
                     let x = &pool[k % pool.len()];
                     k += 1;
                     t += 1e-6;
-                    assert_eq!(fmi2SetTime(comp, t), OK);
-                    assert_eq!(fmi2SetContinuousStates(comp, x.as_ptr(), 12), OK);
-                    assert_eq!(fmi2GetDerivatives(comp, dx.as_mut_ptr(), 12), OK);
+                    // SAFETY: a live instance; the arrays hold 12 values.
+                    unsafe {
+                        assert_eq!(fmi2SetTime(comp, t), OK);
+                        assert_eq!(fmi2SetContinuousStates(comp, x.as_ptr(), 12), OK);
+                        assert_eq!(fmi2GetDerivatives(comp, dx.as_mut_ptr(), 12), OK);
+                    }
                     black_box(&dx);
                 })
             },
@@ -91,12 +74,12 @@ fn bench(c: &mut Criterion) {
             "UR10e_Dynamics ME: fmi2GetDerivatives alone (same state: cached dynamics)",
             |b| {
                 b.iter(|| {
-                    assert_eq!(fmi2GetDerivatives(comp, dx.as_mut_ptr(), 12), OK);
+                    // SAFETY: as above.
+                    assert_eq!(unsafe { fmi2GetDerivatives(comp, dx.as_mut_ptr(), 12) }, OK);
                     black_box(&dx);
                 })
             },
         );
-        fmi2FreeInstance(comp);
     }
     let model = DynModel::ur10e();
     let mut k = 0usize;

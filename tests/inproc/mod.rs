@@ -8,7 +8,10 @@ pub mod experiment;
 
 use std::ffi::CString;
 use ur10e_fmu::fmi::exports::*;
-use ur10e_fmu::fmi::ffi::{fmi2CallbackFunctions, fmi2CoSimulation, fmi2Component, fmi2Status};
+use ur10e_fmu::fmi::ffi::{
+    fmi2CallbackFunctions, fmi2CoSimulation, fmi2Component, fmi2EventInfo, fmi2ModelExchange,
+    fmi2Status,
+};
 use ur10e_fmu::models::variables::{Causality, ModelInfo};
 
 pub struct Session {
@@ -33,6 +36,29 @@ impl Session {
     /// fmi2SetupExperiment and Real and Integer parameters (by name) set in initialization mode.
     pub fn start_with(
         info: &'static ModelInfo,
+        tolerance: Option<f64>,
+        reals: &[(&str, f64)],
+        integers: &[(&str, i32)],
+    ) -> Session {
+        Self::initialized(info, fmi2CoSimulation, tolerance, reals, integers)
+    }
+
+    /// A Model Exchange instance of `info` (no logger), initialised at t = 0, its first
+    /// discrete states taken, in continuous-time mode.
+    pub fn start_model_exchange(info: &'static ModelInfo) -> Session {
+        let f = Self::initialized(info, fmi2ModelExchange, None, &[], &[]);
+        // SAFETY: a live instance and a valid event-info record.
+        unsafe {
+            let mut e = std::mem::zeroed::<fmi2EventInfo>();
+            assert_eq!(fmi2NewDiscreteStates(f.c, &mut e), fmi2Status::fmi2OK);
+            assert_eq!(fmi2EnterContinuousTimeMode(f.c), fmi2Status::fmi2OK);
+        }
+        f
+    }
+
+    fn initialized(
+        info: &'static ModelInfo,
+        kind: std::ffi::c_int,
         tolerance: Option<f64>,
         reals: &[(&str, f64)],
         integers: &[(&str, i32)],
@@ -63,7 +89,7 @@ impl Session {
         let c = unsafe {
             fmi2Instantiate(
                 name.as_ptr(),
-                fmi2CoSimulation,
+                kind,
                 guid.as_ptr(),
                 std::ptr::null(),
                 &cb,
