@@ -45,11 +45,7 @@ fn bench(c: &mut Criterion) {
         // The plants hold zero torque here: a free fall from the home pose; timed with solver 1
         // (one RK4 substep), solver 0 is timed on the experiment below.
         let plant = info.variables.iter().any(|v| v.name == "solver");
-        let mut f = if plant {
-            Session::start_with(info, None, &[], &[("solver", 1)])
-        } else {
-            Session::start(info)
-        };
+        let mut f = Session::start_rk4(info);
         let mut start: fmi2FMUstate = std::ptr::null_mut();
         assert_eq!(
             unsafe { fmi2GetFMUstate(f.c, &mut start) },

@@ -7,12 +7,12 @@ use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use nalgebra::Vector6;
 use ur10e_fmu::fmi::exports::{fmi2GetDerivatives, fmi2SetContinuousStates, fmi2SetTime};
 use ur10e_fmu::fmi::ffi::fmi2Status;
-use ur10e_fmu::models::all_infos;
 use ur10e_fmu::robot::dynamics::forward::forward_dynamics;
 use ur10e_fmu::robot::dynamics::DynModel;
 
 #[path = "../tests/inproc/mod.rs"]
 mod inproc;
+use inproc::experiment::info;
 use inproc::Session;
 
 const OK: fmi2Status = fmi2Status::fmi2OK;
@@ -42,13 +42,9 @@ fn states() -> Vec<[f64; 12]> {
 }
 
 fn bench(c: &mut Criterion) {
-    let info = all_infos()
-        .into_iter()
-        .find(|i| i.identifier == "UR10e_Dynamics")
-        .unwrap();
     let pool = states();
     {
-        let f = Session::start_model_exchange(info);
+        let f = Session::start_model_exchange(info("UR10e_Dynamics"));
         let comp = f.c;
         let mut dx = [0.0; 12];
         let mut k = 0usize;

@@ -27,18 +27,11 @@ use ur10e_fmu::robot::dynamics::DynModel;
 
 #[path = "../tests/inproc/mod.rs"]
 mod inproc;
+use inproc::experiment::info;
 use inproc::Session;
 
 fn session(id: &str) -> Session {
-    let info = all_infos()
-        .into_iter()
-        .find(|i| i.identifier == id)
-        .unwrap_or_else(|| panic!("no FMU {id}"));
-    if info.variables.iter().any(|v| v.name == "solver") {
-        Session::start_with(info, None, &[], &[("solver", 1)])
-    } else {
-        Session::start(info)
-    }
+    Session::start_rk4(info(id))
 }
 
 fn fmu_step(f: &mut Session) {

@@ -12,7 +12,7 @@ pub fn info(id: &str) -> &'static ModelInfo {
     all_infos()
         .into_iter()
         .find(|i| i.identifier == id)
-        .unwrap()
+        .unwrap_or_else(|| panic!("no FMU {id}"))
 }
 
 fn names(base: &str, n: usize) -> Vec<String> {

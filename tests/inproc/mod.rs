@@ -32,6 +32,17 @@ impl Session {
         Self::start_with(info, None, &[], &[])
     }
 
+    /// As [`Session::start`], with the plants (the models with a `solver` parameter) on solver 1,
+    /// one fixed RK4 substep per 1 ms step: the FMU steps that the benches and
+    /// examples/step_profile.rs time.
+    pub fn start_rk4(info: &'static ModelInfo) -> Session {
+        if info.variables.iter().any(|v| v.name == "solver") {
+            Self::start_with(info, None, &[], &[("solver", 1)])
+        } else {
+            Self::start(info)
+        }
+    }
+
     /// As [`Session::start`], with the master's `tolerance` (when given) passed to
     /// fmi2SetupExperiment and Real and Integer parameters (by name) set in initialization mode.
     pub fn start_with(
