@@ -939,49 +939,40 @@ mod tests {
     #[test]
     fn a_joint_that_never_moves_or_moves_one_way_is_refused() {
         let (m, gain) = truth();
-        let mut l = log(&m, &gain, 10.0, 1, 0.0);
-        for seg in &mut l.segments {
-            for k in 0..seg.len() {
-                seg.qd[k][2] = 0.0;
-                seg.q[k][2] = 1.0;
+        let base = log(&m, &gain, 10.0, 1, 0.0);
+        // Joint 3's recorded motion replaced by a bad excitation; the sentence it must give.
+        type Motion = fn(f64) -> (f64, Option<f64>);
+        let cases: [(Motion, &str); 3] = [
+            (|_| (0.0, Some(1.0)), "Joint 3 never moves"),
+            (
+                |t| (0.3 + 0.1 * t.sin(), None),
+                "Joint 3 moves in one direction only",
+            ),
+            (
+                |t| (0.04 * (0.5 * t).sin(), None),
+                "Joint 3 hardly accelerates",
+            ),
+        ];
+        for (motion, sentence) in cases {
+            let mut l = base.clone();
+            for seg in &mut l.segments {
+                for k in 0..seg.len() {
+                    let (qd, q) = motion(seg.t[k]);
+                    seg.qd[k][2] = qd;
+                    if let Some(q) = q {
+                        seg.q[k][2] = q;
+                    }
+                }
             }
+            let (d, _) = Data::from_logs(&[l], &Smoother::default());
+            let e = identify(
+                &DynModel::ur10e(),
+                &d,
+                &FitOptions::default(),
+                &mut Progress::hidden(),
+            )
+            .unwrap_err();
+            assert!(e.starts_with(sentence), "{e}");
         }
-        let (d, _) = Data::from_logs(&[l.clone()], &Smoother::default());
-        let e = identify(
-            &DynModel::ur10e(),
-            &d,
-            &FitOptions::default(),
-            &mut Progress::hidden(),
-        )
-        .unwrap_err();
-        assert!(e.starts_with("Joint 3 never moves"), "{e}");
-        for seg in &mut l.segments {
-            for k in 0..seg.len() {
-                seg.qd[k][2] = 0.3 + 0.1 * (seg.t[k]).sin();
-            }
-        }
-        let (d, _) = Data::from_logs(&[l.clone()], &Smoother::default());
-        let e = identify(
-            &DynModel::ur10e(),
-            &d,
-            &FitOptions::default(),
-            &mut Progress::hidden(),
-        )
-        .unwrap_err();
-        assert!(e.starts_with("Joint 3 moves in one direction only"), "{e}");
-        for seg in &mut l.segments {
-            for k in 0..seg.len() {
-                seg.qd[k][2] = 0.04 * (0.5 * seg.t[k]).sin();
-            }
-        }
-        let (d, _) = Data::from_logs(&[l], &Smoother::default());
-        let e = identify(
-            &DynModel::ur10e(),
-            &d,
-            &FitOptions::default(),
-            &mut Progress::hidden(),
-        )
-        .unwrap_err();
-        assert!(e.starts_with("Joint 3 hardly accelerates"), "{e}");
     }
 }

@@ -89,11 +89,18 @@ mod draw {
         ((x0, x1), (y0 - pad, y1 + pad))
     }
 
-    pub fn series(
+    type Area<'a> = DrawingArea<BitMapBackend<'a>, plotters::coord::Shift>;
+    type Chart<'a, 'b> = ChartContext<
+        'a,
+        BitMapBackend<'b>,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >;
+
+    /// A titled figure of six panels (3 rows, 2 columns), each drawn by `panel(i, area)`,
+    /// encoded as PNG.
+    fn six_panels(
         title: &str,
-        x_desc: &str,
-        y_desc: &str,
-        panels: &[Panel],
+        mut panel: impl FnMut(usize, &Area) -> Result<(), String>,
     ) -> Result<Vec<u8>, String> {
         fonts();
         let mut buf = vec![0u8; (W * H * 3) as usize];
@@ -103,51 +110,76 @@ mod draw {
             let root = root
                 .titled(title, ("sans-serif", 20))
                 .map_err(|e| e.to_string())?;
-            let areas = root.split_evenly((3, 2));
-            for (p, area) in panels.iter().zip(areas.iter()) {
-                let ((x0, x1), (y0, y1)) = range(&p.lines, p.limit);
-                let mut chart = ChartBuilder::on(area)
-                    .caption(&p.title, ("sans-serif", 15))
-                    .margin(6)
-                    .x_label_area_size(30)
-                    .y_label_area_size(55)
-                    .build_cartesian_2d(x0..x1, y0..y1)
-                    .map_err(|e| e.to_string())?;
-                chart
-                    .configure_mesh()
-                    .x_desc(x_desc)
-                    .y_desc(y_desc)
-                    .label_style(("sans-serif", 11))
-                    .x_labels(6)
-                    .y_labels(6)
-                    .draw()
-                    .map_err(|e| e.to_string())?;
-                for l in &p.lines {
-                    let c = RGBColor(l.color.0, l.color.1, l.color.2);
-                    chart
-                        .draw_series(LineSeries::new(l.points.iter().copied(), &c))
-                        .map_err(|e| e.to_string())?
-                        .label(l.label.as_str())
-                        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], c));
-                }
-                if let Some(t) = p.limit {
-                    for s in [-t, t] {
-                        chart
-                            .draw_series(LineSeries::new([(x0, s), (x1, s)], RED.stroke_width(2)))
-                            .map_err(|e| e.to_string())?;
-                    }
-                }
-                chart
-                    .configure_series_labels()
-                    .background_style(WHITE.mix(0.8))
-                    .border_style(BLACK)
-                    .label_font(("sans-serif", 11))
-                    .draw()
-                    .map_err(|e| e.to_string())?;
+            for (i, area) in root.split_evenly((3, 2)).iter().enumerate() {
+                panel(i, area)?;
             }
             root.present().map_err(|e| e.to_string())?;
         }
         encode(&buf)
+    }
+
+    /// One panel's axes: caption, ranges, mesh with axis descriptions.
+    fn axes<'a, 'b>(
+        area: &'a Area<'b>,
+        caption: &str,
+        x: std::ops::Range<f64>,
+        y: std::ops::Range<f64>,
+        (x_desc, y_desc): (&str, &str),
+    ) -> Result<Chart<'a, 'b>, String> {
+        let mut chart = ChartBuilder::on(area)
+            .caption(caption, ("sans-serif", 15))
+            .margin(6)
+            .x_label_area_size(30)
+            .y_label_area_size(55)
+            .build_cartesian_2d(x, y)
+            .map_err(|e| e.to_string())?;
+        chart
+            .configure_mesh()
+            .x_desc(x_desc)
+            .y_desc(y_desc)
+            .label_style(("sans-serif", 11))
+            .x_labels(6)
+            .y_labels(6)
+            .draw()
+            .map_err(|e| e.to_string())?;
+        Ok(chart)
+    }
+
+    pub fn series(
+        title: &str,
+        x_desc: &str,
+        y_desc: &str,
+        panels: &[Panel],
+    ) -> Result<Vec<u8>, String> {
+        six_panels(title, |i, area| {
+            let Some(p) = panels.get(i) else {
+                return Ok(());
+            };
+            let ((x0, x1), (y0, y1)) = range(&p.lines, p.limit);
+            let mut chart = axes(area, &p.title, x0..x1, y0..y1, (x_desc, y_desc))?;
+            for l in &p.lines {
+                let c = RGBColor(l.color.0, l.color.1, l.color.2);
+                chart
+                    .draw_series(LineSeries::new(l.points.iter().copied(), &c))
+                    .map_err(|e| e.to_string())?
+                    .label(l.label.as_str())
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], c));
+            }
+            if let Some(t) = p.limit {
+                for s in [-t, t] {
+                    chart
+                        .draw_series(LineSeries::new([(x0, s), (x1, s)], RED.stroke_width(2)))
+                        .map_err(|e| e.to_string())?;
+                }
+            }
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.8))
+                .border_style(BLACK)
+                .label_font(("sans-serif", 11))
+                .draw()
+                .map_err(|e| e.to_string())
+        })
     }
 
     pub fn histograms(
@@ -155,50 +187,34 @@ mod draw {
         x_desc: &str,
         data: &[(String, Vec<f64>)],
     ) -> Result<Vec<u8>, String> {
-        fonts();
-        let mut buf = vec![0u8; (W * H * 3) as usize];
-        {
-            let root = BitMapBackend::with_buffer(&mut buf, (W, H)).into_drawing_area();
-            root.fill(&WHITE).map_err(|e| e.to_string())?;
-            let root = root
-                .titled(title, ("sans-serif", 20))
-                .map_err(|e| e.to_string())?;
-            let areas = root.split_evenly((3, 2));
-            for ((name, v), area) in data.iter().zip(areas.iter()) {
-                let bins = 41usize;
-                let lim = v.iter().fold(1e-9f64, |a, x| a.max(x.abs()));
-                let width = 2.0 * lim / bins as f64;
-                let mut counts = vec![0u32; bins];
-                for x in v {
-                    let b = (((x + lim) / width) as usize).min(bins - 1);
-                    counts[b] += 1;
-                }
-                let top = *counts.iter().max().unwrap_or(&1) as f64 * 1.05;
-                let mut chart = ChartBuilder::on(area)
-                    .caption(name, ("sans-serif", 15))
-                    .margin(6)
-                    .x_label_area_size(30)
-                    .y_label_area_size(55)
-                    .build_cartesian_2d(-lim..lim, 0.0..top.max(1.0))
-                    .map_err(|e| e.to_string())?;
-                chart
-                    .configure_mesh()
-                    .x_desc(x_desc)
-                    .y_desc("samples")
-                    .label_style(("sans-serif", 11))
-                    .x_labels(6)
-                    .draw()
-                    .map_err(|e| e.to_string())?;
-                chart
-                    .draw_series(counts.iter().enumerate().map(|(b, &c)| {
-                        let x = -lim + b as f64 * width;
-                        Rectangle::new([(x, 0.0), (x + width, c as f64)], BLUE.mix(0.6).filled())
-                    }))
-                    .map_err(|e| e.to_string())?;
+        six_panels(title, |i, area| {
+            let Some((name, v)) = data.get(i) else {
+                return Ok(());
+            };
+            let bins = 41usize;
+            let lim = v.iter().fold(1e-9f64, |a, x| a.max(x.abs()));
+            let width = 2.0 * lim / bins as f64;
+            let mut counts = vec![0u32; bins];
+            for x in v {
+                let b = (((x + lim) / width) as usize).min(bins - 1);
+                counts[b] += 1;
             }
-            root.present().map_err(|e| e.to_string())?;
-        }
-        encode(&buf)
+            let top = *counts.iter().max().unwrap_or(&1) as f64 * 1.05;
+            let mut chart = axes(
+                area,
+                name,
+                -lim..lim,
+                0.0..top.max(1.0),
+                (x_desc, "samples"),
+            )?;
+            chart
+                .draw_series(counts.iter().enumerate().map(|(b, &c)| {
+                    let x = -lim + b as f64 * width;
+                    Rectangle::new([(x, 0.0), (x + width, c as f64)], BLUE.mix(0.6).filled())
+                }))
+                .map_err(|e| e.to_string())?;
+            Ok(())
+        })
     }
 }
 
