@@ -3,7 +3,9 @@
 //! (Rust has no generic statics, so every arm owns one slot per model).
 
 use super::variables::ModelInfo;
-use super::{circle, computed_torque, dynamics, fk, ik, inverse_dynamics, observer, ur10e};
+use super::{
+    circle, computed_torque, dynamics, experiment, fk, ik, inverse_dynamics, observer, ur10e,
+};
 use crate::robot::family::{RobotSpec, UR10E, UR16E, UR3E, UR5E};
 use std::sync::OnceLock;
 
@@ -25,6 +27,7 @@ pub struct Declarations {
     pub(super) computed_torque: OnceLock<(ModelInfo, computed_torque::Layout)>,
     pub(super) circle: OnceLock<(ModelInfo, circle::Layout)>,
     pub(super) whole: OnceLock<(ModelInfo, ur10e::Layout)>,
+    pub(super) experiment: OnceLock<(ModelInfo, experiment::Layout)>,
 }
 
 impl Declarations {
@@ -38,6 +41,7 @@ impl Declarations {
             computed_torque: OnceLock::new(),
             circle: OnceLock::new(),
             whole: OnceLock::new(),
+            experiment: OnceLock::new(),
         }
     }
 }

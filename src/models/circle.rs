@@ -11,13 +11,149 @@ use crate::robot::rotation::Quat;
 use crate::robot::trajectory::Circle;
 use std::marker::PhantomData;
 
+/// The circle's parameters (shared with the collision experiment, which declares them under
+/// `circle.`).
+#[derive(Clone, Copy, Debug)]
+pub struct CircleParams {
+    pub center: [Group; 2],
+    pub radius: Group,
+    pub height: Group,
+    pub period: Group,
+    pub ramp: Group,
+    pub orientation: [Group; 4],
+}
+
+impl CircleParams {
+    pub fn declare(b: &mut Builder, robot: &RobotSpec) -> Self {
+        // Ranges: positions within 2 m of the base (the UR10e reaches 1.3 m), a revolution in
+        // 1 ms to 11.6 days, a ramp up to as long, a quaternion of components in [-1, 1].
+        let mut param =
+            |name: &str, unit: &'static str, start: f64, range: (f64, f64), desc: &str| {
+                b.param(name, Shape::Scalar)
+                    .unit(unit)
+                    .start(start)
+                    .min(range.0)
+                    .max(range.1)
+                    .desc(desc)
+                    .add()
+            };
+        let reach = (-TOOL_REACH, TOOL_REACH);
+        let center = [
+            param(
+                "center.x",
+                "m",
+                robot.circle.center[0],
+                reach,
+                "Circle centre x in the base frame",
+            ),
+            param(
+                "center.y",
+                "m",
+                robot.circle.center[1],
+                reach,
+                "Circle centre y in the base frame",
+            ),
+        ];
+        let radius = param(
+            "radius",
+            "m",
+            robot.circle.radius,
+            (0.0, TOOL_REACH),
+            "Circle radius",
+        );
+        let height = param(
+            "height",
+            "m",
+            robot.circle.height,
+            reach,
+            "Height of the circle's plane z = height",
+        );
+        let period = param(
+            "period",
+            "s",
+            5.0,
+            (MIN_PERIOD, 1e6),
+            "Time for one revolution at full speed",
+        );
+        let ramp = param("ramp", "s", 0.0, (0.0, 1e6), "0 = start at full angular speed; > 0 = smooth speed-up over this time (0 or at least 1e-3 s)");
+        let unit_range = (-1.0, 1.0);
+        let orientation = [
+            param(
+                "orientation.w",
+                "1",
+                0.0,
+                unit_range,
+                "Constant TCP orientation quaternion, scalar part (normalised inside)",
+            ),
+            param(
+                "orientation.x",
+                "1",
+                1.0,
+                unit_range,
+                "Constant TCP orientation quaternion, x",
+            ),
+            param(
+                "orientation.y",
+                "1",
+                0.0,
+                unit_range,
+                "Constant TCP orientation quaternion, y",
+            ),
+            param(
+                "orientation.z",
+                "1",
+                0.0,
+                unit_range,
+                "Constant TCP orientation quaternion, z",
+            ),
+        ];
+        CircleParams {
+            center,
+            radius,
+            height,
+            period,
+            ramp,
+            orientation,
+        }
+    }
+
+    /// The circle of the current values (the orientation normalised; the identity below norm
+    /// 1e-12).
+    pub fn circle(&self, v: &Values) -> Circle {
+        let q = Quat::from_fn(|i, _| v.scalar(self.orientation[i]));
+        let n = q.norm();
+        Circle {
+            center: [v.scalar(self.center[0]), v.scalar(self.center[1])],
+            radius: v.scalar(self.radius),
+            height: v.scalar(self.height),
+            period: v.scalar(self.period),
+            ramp: v.scalar(self.ramp),
+            orientation: if n >= 1e-12 {
+                q / n
+            } else {
+                Quat::new(1.0, 0.0, 0.0, 0.0)
+            },
+        }
+    }
+
+    /// [`crate::models::Model::check`]'s rule for the ramp.
+    pub fn check(&self, v: &Values) -> Result<(), String> {
+        // theta'' = (2 pi / period) s'(u) / ramp grows without bound as ramp -> 0+.
+        let ramp = v.scalar(self.ramp);
+        if ramp > 0.0 && ramp < MIN_PERIOD {
+            return Err(format!("ramp = {ramp:e} s is neither 0 (no speed-up) nor at least {MIN_PERIOD:e} s (a shorter speed-up has no finite acceleration in double precision)"));
+        }
+        Ok(())
+    }
+
+    /// Whether the orientation quaternion is too small to normalise.
+    pub fn degenerate_orientation(&self, v: &Values) -> bool {
+        Quat::from_fn(|i, _| v.scalar(self.orientation[i])).norm() < 1e-12
+    }
+}
+
 pub struct Layout {
-    center: [Group; 2],
-    radius: Group,
-    height: Group,
-    period: Group,
-    ramp: Group,
-    orientation: [Group; 4],
+    circle: CircleParams,
     pos: [Group; 3],
     quat: [Group; 4],
     twist: Group,
@@ -29,27 +165,8 @@ fn declared<A: Arm>() -> &'static (ModelInfo, Layout) {
         let robot = A::SPEC;
 
         let mut b = Builder::new(text::<A>("UR10e_CircleTrajectory"), text::<A>("Circular TCP reference path with constant orientation (momentum-observer experiment): pose, twist and its derivative"));
-        // Ranges: positions within 2 m of the base (the UR10e reaches 1.3 m), a revolution in
-        // 1 ms to 11.6 days, a ramp up to as long, a quaternion of components in [-1, 1].
-        let mut param = |name: &str, unit: &'static str, start: f64, range: (f64, f64), desc: &str| {
-            b.param(name, Shape::Scalar).unit(unit).start(start).min(range.0).max(range.1).desc(desc).add()
-        };
-        let reach = (-TOOL_REACH, TOOL_REACH);
-        let center = [
-            param("center.x", "m", robot.circle.center[0], reach, "Circle centre x in the base frame"),
-            param("center.y", "m", robot.circle.center[1], reach, "Circle centre y in the base frame"),
-        ];
-        let radius = param("radius", "m", robot.circle.radius, (0.0, TOOL_REACH), "Circle radius");
-        let height = param("height", "m", robot.circle.height, reach, "Height of the circle's plane z = height");
-        let period = param("period", "s", 5.0, (MIN_PERIOD, 1e6), "Time for one revolution at full speed");
-        let ramp = param("ramp", "s", 0.0, (0.0, 1e6), "0 = start at full angular speed; > 0 = smooth speed-up over this time (0 or at least 1e-3 s)");
-        let unit_range = (-1.0, 1.0);
-        let orientation = [
-            param("orientation.w", "1", 0.0, unit_range, "Constant TCP orientation quaternion, scalar part (normalised inside)"),
-            param("orientation.x", "1", 1.0, unit_range, "Constant TCP orientation quaternion, x"),
-            param("orientation.y", "1", 0.0, unit_range, "Constant TCP orientation quaternion, y"),
-            param("orientation.z", "1", 0.0, unit_range, "Constant TCP orientation quaternion, z"),
-        ];
+        let c = CircleParams::declare(&mut b, robot);
+        let CircleParams { center, radius, height, period, ramp, orientation } = c;
         let path: Vec<Group> = [center[0], center[1], radius, height, period, ramp].to_vec();
         // z follows the height alone, x and y the whole path.
         let mut coord = |c: &str, deps: &[Group]| {
@@ -60,7 +177,7 @@ fn declared<A: Arm>() -> &'static (ModelInfo, Layout) {
         let twist = b.output("v", J6).units(twist_unit).desc("TCP twist [v; w] in the base frame").init_depends(&path).add();
         let accel = b.output("a", J6).units(accel_unit).desc("Time derivative of the twist").init_depends(&path).add();
         let info = b.finish(text::<A>(&format!("{DOC}\n{}", clearances(robot))), text::<A>(EXAMPLE));
-        (info, Layout { center, radius, height, period, ramp, orientation, pos, quat, twist, accel })
+        (info, Layout { circle: c, pos, quat, twist, accel })
     })
 }
 
@@ -98,24 +215,6 @@ pub struct CircleTrajectory<A: Arm = Ur10e> {
     time: f64,
 }
 
-fn circle<A: Arm>(v: &Values) -> Circle {
-    let l = &declared::<A>().1;
-    let q = Quat::from_fn(|i, _| v.scalar(l.orientation[i]));
-    let n = q.norm();
-    Circle {
-        center: [v.scalar(l.center[0]), v.scalar(l.center[1])],
-        radius: v.scalar(l.radius),
-        height: v.scalar(l.height),
-        period: v.scalar(l.period),
-        ramp: v.scalar(l.ramp),
-        orientation: if n >= 1e-12 {
-            q / n
-        } else {
-            Quat::new(1.0, 0.0, 0.0, 0.0)
-        },
-    }
-}
-
 impl<A: Arm> Model for CircleTrajectory<A> {
     const STEP_READS_OUTPUTS: bool = false;
 
@@ -124,12 +223,7 @@ impl<A: Arm> Model for CircleTrajectory<A> {
     }
 
     fn check(v: &Values) -> Result<(), String> {
-        // theta'' = (2 pi / period) s'(u) / ramp grows without bound as ramp -> 0+.
-        let ramp = v.scalar(declared::<A>().1.ramp);
-        if ramp > 0.0 && ramp < MIN_PERIOD {
-            return Err(format!("ramp = {ramp:e} s is neither 0 (no speed-up) nor at least {MIN_PERIOD:e} s (a shorter speed-up has no finite acceleration in double precision)"));
-        }
-        Ok(())
+        declared::<A>().1.circle.check(v)
     }
 
     fn new(_: &Values) -> Self {
@@ -146,16 +240,14 @@ impl<A: Arm> Model for CircleTrajectory<A> {
             start_time,
             time: start_time,
         };
-        let l = &declared::<A>().1;
-        let n = Quat::from_fn(|i, _| v.scalar(l.orientation[i])).norm();
-        if final_call && n < 1e-12 {
+        if final_call && declared::<A>().1.circle.degenerate_orientation(v) {
             log.warning(&format!("{}: the orientation quaternion has norm below 1e-12; the identity orientation is used instead.", Self::info().identifier));
         }
     }
 
     fn evaluate(&mut self, v: &mut Values, _: &mut dyn Log) {
         let l = &declared::<A>().1;
-        let s = circle::<A>(v).sample(self.time - self.start_time);
+        let s = l.circle.circle(v).sample(self.time - self.start_time);
         set_position(v, &l.pos, &s.position);
         set_quaternion(v, &l.quat, &s.orientation);
         v.set_vector(l.twist, &s.twist);

@@ -7,6 +7,7 @@ use super::{Log, Model};
 use crate::robot::fk::Frame;
 use crate::robot::ik::{joint_rates, nearest, pose_error, shift_towards, solve, IkSolutions};
 use crate::robot::jacobian::TcpKinematics;
+use crate::robot::params::DhTable;
 use crate::robot::rotation::Quat;
 use nalgebra::{Vector3, Vector6};
 use std::marker::PhantomData;
@@ -191,26 +192,151 @@ res = simulate_fmu('UR10e_IK.fmu', stop_time=0.01, step_size=0.001,
                    output=['q[1]', 'q[2]', 'q[3]', 'reachable', 'solutions'])
 print(res[-1])"#;
 
+/// The memory of the nearest-solution inverse kinematics: the reference for branch selection
+/// (the previous output) and what its warnings remember. Shared by UR10e_IK and the
+/// collision experiment ([`crate::models::experiment`]).
 #[derive(Clone, Copy, Debug)]
-pub struct InverseKinematics<A: Arm = Ur10e> {
-    arm: PhantomData<A>,
+pub struct IkMemory {
     /// The previous output, committed at each step (before any: q_init).
-    reference: Vector6<f64>,
+    pub reference: Vector6<f64>,
     /// The output of the last evaluation.
-    current: Vector6<f64>,
+    pub current: Vector6<f64>,
     was_reachable: bool,
     was_damped: bool,
 }
 
-impl<A: Arm> InverseKinematics<A> {
-    fn begin(v: &Values) -> Self {
-        let q_init = v.vector::<6>(declared::<A>().1.q_init);
-        InverseKinematics {
-            arm: PhantomData,
+/// One evaluation of the inverse kinematics.
+pub struct IkResult {
+    pub target: Option<Frame>,
+    pub sols: IkSolutions,
+    pub q: Vector6<f64>,
+    pub qd: Vector6<f64>,
+    pub qdd: Vector6<f64>,
+    pub reachable: bool,
+    /// The TCP pose of `q`.
+    pub pose: Frame,
+}
+
+impl IkMemory {
+    pub fn new(q_init: Vector6<f64>) -> Self {
+        IkMemory {
             reference: q_init,
             current: q_init,
             was_reachable: true,
             was_damped: false,
+        }
+    }
+
+    /// The solution for the target pose `(pos, quat)` (quaternion normalised here), its twist
+    /// and acceleration, on `branch` (0 = nearest the reference); warnings name `id`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn solve(
+        &mut self,
+        id: &str,
+        dh: &DhTable,
+        tool: &Frame,
+        (pos, quat): (Vector3<f64>, Quat),
+        twist: &Vector6<f64>,
+        accel: &Vector6<f64>,
+        branch: i32,
+        log: &mut dyn Log,
+    ) -> IkResult {
+        let norm = quat.norm();
+        let target = (norm >= 1e-12).then(|| Frame::from_quat(pos, &(quat / norm)));
+        let sols = match &target {
+            Some(t) => solve(dh, t, tool, &self.reference),
+            None => IkSolutions::empty(),
+        };
+        let chosen = if branch == 0 {
+            nearest(&sols, &self.reference).map(|(_, q)| q)
+        } else {
+            sols.branch(branch as usize).copied()
+        };
+        let zero = Vector6::zeros();
+        // The TCP pose of the output, for its residual against the target.
+        let (q, qd, qdd, reachable, pose) = match chosen {
+            Some(q) => {
+                let (q, outside) = shift_towards(&q, &self.reference);
+                if outside {
+                    log.warning(&format!("{id}: the solution nearest the previous output lies outside [-2 pi, 2 pi]; the other representative of the angle is output instead."));
+                }
+                let k = TcpKinematics::new(dh, &q, tool);
+                let rates = joint_rates(&k, twist, accel);
+                if rates.damped && !self.was_damped {
+                    log.warning(&format!("{id}: |det J| < 1e-9 near a singularity; qd and qdd use damped least squares until the arm leaves that region."));
+                }
+                self.was_damped = rates.damped;
+                (q, rates.qd, rates.qdd, true, k.tcp)
+            }
+            None => {
+                if self.was_reachable {
+                    let why = if target.is_none() {
+                        "the target quaternion has norm below 1e-12".to_string()
+                    } else if sols.count == 0 {
+                        "no exact solution exists for the target pose".to_string()
+                    } else {
+                        format!("branch {branch} holds no solution for the target pose")
+                    };
+                    log.warning(&format!("{id}: the target became unreachable ({why}); q keeps the last valid solution and qd, qdd are 0."));
+                }
+                let pose = crate::robot::fk::tcp(dh, &self.reference, tool);
+                (self.reference, zero, zero, false, pose)
+            }
+        };
+        if reachable && !self.was_reachable {
+            log.event(&format!("{id}: the target is reachable again."));
+        }
+        self.was_reachable = reachable;
+        self.current = q;
+        IkResult {
+            target,
+            sols,
+            q,
+            qd,
+            qdd,
+            reachable,
+            pose,
+        }
+    }
+
+    /// The last output becomes the reference of the next evaluation.
+    pub fn commit(&mut self) {
+        self.reference = self.current;
+    }
+
+    pub const WORDS: usize = 14;
+
+    pub fn save(&self, out: &mut Vec<f64>) {
+        out.extend_from_slice(self.reference.as_slice());
+        out.extend_from_slice(self.current.as_slice());
+        out.push(if self.was_reachable { 1.0 } else { 0.0 });
+        out.push(if self.was_damped { 1.0 } else { 0.0 });
+    }
+
+    pub fn load(w: &[f64]) -> Option<Self> {
+        if w.len() != Self::WORDS {
+            return None;
+        }
+        Some(IkMemory {
+            reference: Vector6::from_column_slice(&w[..6]),
+            current: Vector6::from_column_slice(&w[6..12]),
+            was_reachable: w[12] != 0.0,
+            was_damped: w[13] != 0.0,
+        })
+    }
+}
+
+#[derive(Clone, Copy, Debug)]
+pub struct InverseKinematics<A: Arm = Ur10e> {
+    arm: PhantomData<A>,
+    memory: IkMemory,
+}
+
+impl<A: Arm> InverseKinematics<A> {
+    fn begin(v: &Values) -> Self {
+        InverseKinematics {
+            arm: PhantomData,
+            memory: IkMemory::new(v.vector::<6>(declared::<A>().1.q_init)),
         }
     }
 }
@@ -234,18 +360,17 @@ impl<A: Arm> Model for InverseKinematics<A> {
         let tool = l.tool.frame(v);
         let pos = Vector3::new(v.scalar(l.pos[0]), v.scalar(l.pos[1]), v.scalar(l.pos[2]));
         let quat = Quat::from_fn(|i, _| v.scalar(l.quat[i]));
-        let norm = quat.norm();
-        let target = (norm >= 1e-12).then(|| Frame::from_quat(pos, &(quat / norm)));
-        let sols = match &target {
-            Some(t) => solve(&dh, t, &tool, &self.reference),
-            None => IkSolutions::empty(),
-        };
-        let branch = v.int(l.branch);
-        let chosen = if branch == 0 {
-            nearest(&sols, &self.reference).map(|(_, q)| q)
-        } else {
-            sols.branch(branch as usize).copied()
-        };
+        let res = self.memory.solve(
+            Self::info().identifier,
+            &dh,
+            &tool,
+            (pos, quat),
+            &v.vector::<6>(l.twist),
+            &v.vector::<6>(l.accel),
+            v.int(l.branch),
+            log,
+        );
+        let sols = &res.sols;
         for b in 0..8 {
             v.set(l.valid.at(b), if sols.valid[b] { 1.0 } else { 0.0 });
             for j in 0..6 {
@@ -253,51 +378,12 @@ impl<A: Arm> Model for InverseKinematics<A> {
             }
         }
         v.set_scalar(l.solutions, sols.count as f64);
-        let zero = Vector6::zeros();
-        // The TCP pose of the output, for its residual against the target.
-        let (q, qd, qdd, reachable, pose) = match chosen {
-            Some(q) => {
-                let (q, outside) = shift_towards(&q, &self.reference);
-                if outside {
-                    log.warning(&format!("{}: the solution nearest the previous output lies outside [-2 pi, 2 pi]; the other representative of the angle is output instead.", Self::info().identifier));
-                }
-                let k = TcpKinematics::new(&dh, &q, &tool);
-                let rates = joint_rates(&k, &v.vector::<6>(l.twist), &v.vector::<6>(l.accel));
-                if rates.damped && !self.was_damped {
-                    log.warning(&format!("{}: |det J| < 1e-9 near a singularity; qd and qdd use damped least squares until the arm leaves that region.", Self::info().identifier));
-                }
-                self.was_damped = rates.damped;
-                (q, rates.qd, rates.qdd, true, k.tcp)
-            }
-            None => {
-                if self.was_reachable {
-                    let why = if target.is_none() {
-                        "the target quaternion has norm below 1e-12".to_string()
-                    } else if sols.count == 0 {
-                        "no exact solution exists for the target pose".to_string()
-                    } else {
-                        format!("branch {branch} holds no solution for the target pose")
-                    };
-                    log.warning(&format!("{}: the target became unreachable ({why}); q keeps the last valid solution and qd, qdd are 0.", Self::info().identifier));
-                }
-                let pose = crate::robot::fk::tcp(&dh, &self.reference, &tool);
-                (self.reference, zero, zero, false, pose)
-            }
-        };
-        if reachable && !self.was_reachable {
-            log.event(&format!(
-                "{}: the target is reachable again.",
-                Self::info().identifier
-            ));
-        }
-        self.was_reachable = reachable;
-        self.current = q;
-        v.set_vector(l.q, &q);
-        v.set_vector(l.qd, &qd);
-        v.set_vector(l.qdd, &qdd);
-        v.set_bool(l.reachable, reachable);
-        let (pe, oe) = match &target {
-            Some(t) => pose_error(&pose, t),
+        v.set_vector(l.q, &res.q);
+        v.set_vector(l.qd, &res.qd);
+        v.set_vector(l.qdd, &res.qdd);
+        v.set_bool(l.reachable, res.reachable);
+        let (pe, oe) = match &res.target {
+            Some(t) => pose_error(&res.pose, t),
             None => (f64::NAN, f64::NAN),
         };
         // With no usable target the residual is undefined; report zero rather than NaN.
@@ -311,24 +397,15 @@ impl<A: Arm> Model for InverseKinematics<A> {
     }
 
     fn commit(&mut self, _: &Values) {
-        self.reference = self.current;
+        self.memory.commit();
     }
 
     fn save(&self, out: &mut Vec<f64>) {
-        out.extend_from_slice(self.reference.as_slice());
-        out.extend_from_slice(self.current.as_slice());
-        out.push(if self.was_reachable { 1.0 } else { 0.0 });
-        out.push(if self.was_damped { 1.0 } else { 0.0 });
+        self.memory.save(out);
     }
 
     fn load(&mut self, _: &Values, w: &[f64]) -> Option<()> {
-        if w.len() != 14 {
-            return None;
-        }
-        self.reference = Vector6::from_column_slice(&w[..6]);
-        self.current = Vector6::from_column_slice(&w[6..12]);
-        self.was_reachable = w[12] != 0.0;
-        self.was_damped = w[13] != 0.0;
+        self.memory = IkMemory::load(w)?;
         Some(())
     }
 }

@@ -8,6 +8,7 @@ pub mod circle;
 pub mod common;
 pub mod computed_torque;
 pub mod dynamics;
+pub mod experiment;
 pub mod fk;
 pub mod ik;
 pub mod inverse_dynamics;
@@ -151,7 +152,7 @@ pub fn visit_all(v: &mut impl ModelVisitor) {
     visit_robot::<arm::Ur16e>(v);
 }
 
-/// The eight models of one robot, in build order.
+/// The nine models of one robot, in build order.
 pub fn visit_robot<A: arm::Arm>(v: &mut impl ModelVisitor) {
     v.visit::<fk::ForwardKinematics<A>>();
     v.visit::<ik::InverseKinematics<A>>();
@@ -161,6 +162,7 @@ pub fn visit_robot<A: arm::Arm>(v: &mut impl ModelVisitor) {
     v.visit::<computed_torque::ComputedTorque<A>>();
     v.visit::<circle::CircleTrajectory<A>>();
     v.visit::<ur10e::WholeRobot<A>>();
+    v.visit::<experiment::CollisionExperiment<A>>();
 }
 
 /// The declarations of one robot's eight models, in build order (the UR10e's are the tables of

@@ -29,6 +29,26 @@ pub struct ObserverOutputs {
 
 impl ObserverParams {
     pub fn declare(b: &mut Builder) -> Self {
+        let (gain, threshold) = Self::declare_detection(b);
+        let period = b
+            .param("observer.period", Shape::Scalar)
+            .unit("s")
+            .start(1e-3)
+            .min(1e-6)
+            .max(1.0)
+            .desc("Sample period of the observer in Model Exchange: time events at startTime + k observer.period, where the discrete recursion advances one sample (unused in Co-Simulation, where the communication step is the sample)")
+            .add();
+        b.time_events(period);
+        ObserverParams {
+            gain,
+            threshold,
+            period,
+        }
+    }
+
+    /// The gains `K` and thresholds `threshold` (a model with its own sample period declares
+    /// them alone).
+    pub fn declare_detection(b: &mut Builder) -> (Group, Group) {
         let gain = b
             .param("K", J6)
             .unit("1/s")
@@ -46,20 +66,7 @@ impl ObserverParams {
             .max(1e4)
             .desc("Detection thresholds on |r|")
             .add();
-        let period = b
-            .param("observer.period", Shape::Scalar)
-            .unit("s")
-            .start(1e-3)
-            .min(1e-6)
-            .max(1.0)
-            .desc("Sample period of the observer in Model Exchange: time events at startTime + k observer.period, where the discrete recursion advances one sample (unused in Co-Simulation, where the communication step is the sample)")
-            .add();
-        b.time_events(period);
-        ObserverParams {
-            gain,
-            threshold,
-            period,
-        }
+        (gain, threshold)
     }
 }
 

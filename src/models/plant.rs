@@ -63,6 +63,12 @@ impl PlantInputs {
             .start(0.0)
             .desc("External joint torques (a collision, a push)")
             .add();
+        let (q0, qd0) = Self::declare_start(b);
+        Self::declare_model(b, robot, tau, tau_ext, q0, qd0)
+    }
+
+    /// The start state parameters `q0`, `qd0`.
+    pub fn declare_start(b: &mut Builder) -> (Group, Group) {
         let q0 = b
             .param("q0", J6)
             .unit("rad")
@@ -79,6 +85,19 @@ impl PlantInputs {
             .max(QD0_MAX)
             .desc("Initial joint velocities")
             .add();
+        (q0, qd0)
+    }
+
+    /// The model and solver parameters, for a plant whose torques are `tau` and `tau_ext`
+    /// and whose start state is `q0`, `qd0`.
+    pub fn declare_model(
+        b: &mut Builder,
+        robot: &'static RobotSpec,
+        tau: Group,
+        tau_ext: Group,
+        q0: Group,
+        qd0: Group,
+    ) -> Self {
         let params = DynParams::declare(b, robot);
         let step_max = b
             .param("step_max", Shape::Scalar)
@@ -307,8 +326,22 @@ impl Plant {
     /// Back to the initial state (keeping the master's tolerance); at the final call, warn
     /// about a stiff friction step.
     pub fn start(&mut self, i: &PlantInputs, v: &Values, log: &mut dyn Log, final_call: bool) {
+        let state = Self::new(i, v).state;
+        self.start_at(i, v, state, log, final_call);
+    }
+
+    /// [`Plant::start`] from the joint state `state` instead of `q0`, `qd0`.
+    pub fn start_at(
+        &mut self,
+        i: &PlantInputs,
+        v: &Values,
+        state: State,
+        log: &mut dyn Log,
+        final_call: bool,
+    ) {
         let master = self.master_tolerance;
         *self = Self::new(i, v);
+        self.state = state;
         self.master_tolerance = master;
         if !final_call {
             return;
@@ -350,12 +383,17 @@ impl Plant {
         }
     }
 
-    pub fn evaluate(&mut self, i: &PlantInputs, o: &PlantOutputs, v: &mut Values) {
-        let qdd = self
-            .terms()
+    /// The joint accelerations under the total torque `tau` (NaN where M is not positive
+    /// definite).
+    pub fn acceleration(&mut self, tau: &Vector6<f64>) -> Vector6<f64> {
+        self.terms()
             .terms
-            .acceleration(&Self::total_torque(i, v))
-            .unwrap_or_else(|| Vector6::repeat(f64::NAN));
+            .acceleration(tau)
+            .unwrap_or_else(|| Vector6::repeat(f64::NAN))
+    }
+
+    pub fn evaluate(&mut self, i: &PlantInputs, o: &PlantOutputs, v: &mut Values) {
+        let qdd = self.acceleration(&Self::total_torque(i, v));
         let s = &self.state;
         v.set_vector(o.q, &s.q);
         v.set_vector(o.qd, &s.qd);
@@ -373,13 +411,28 @@ impl Plant {
         h: f64,
     ) -> Result<(), String> {
         let tau = Self::total_torque(i, v);
-        let step_max = v.scalar(i.step_max);
+        let steps = self.step_torque(i, v, &tau, h, v.scalar(i.step_max))?;
+        v.set_scalar(o.solver_steps, steps as f64);
+        Ok(())
+    }
+
+    /// Advance by `h` under the total torque `tau` (held) with substeps of at most `step_max`;
+    /// returns the substeps taken. On error the plant is unchanged.
+    pub fn step_torque(
+        &mut self,
+        i: &PlantInputs,
+        v: &Values,
+        tau: &Vector6<f64>,
+        h: f64,
+        step_max: f64,
+    ) -> Result<usize, String> {
+        let tau = *tau;
         let steps = match i.solver(v) {
             Solver::FixedRk4 => {
                 let n = substep_count(h, step_max).map_err(|e| e.to_string())?;
                 self.state = advance(&self.model, &self.state, &tau, h, step_max)
                     .map_err(|e| e.to_string())?;
-                n as f64
+                n as usize
             }
             Solver::ErrorControlled => {
                 let set = Settings {
@@ -399,11 +452,10 @@ impl Plant {
                 self.state = r.state;
                 self.control = r.control;
                 self.fsal = Some(r.fsal);
-                r.substeps() as f64
+                r.substeps() as usize
             }
         };
-        v.set_scalar(o.solver_steps, steps);
-        Ok(())
+        Ok(steps)
     }
 
     /// Model Exchange: the continuous states `(q, qd)`.
@@ -422,11 +474,12 @@ impl Plant {
     /// Model Exchange: `(qd, qdd)` for the current state and inputs: one forward dynamics
     /// (mass matrix and bias torques, cached per state, and a Cholesky solve).
     pub fn derivatives(&mut self, i: &PlantInputs, v: &Values, dx: &mut [f64]) {
-        let qdd = self
-            .terms()
-            .terms
-            .acceleration(&Self::total_torque(i, v))
-            .unwrap_or_else(|| Vector6::repeat(f64::NAN));
+        self.derivatives_torque(&Self::total_torque(i, v), dx);
+    }
+
+    /// [`Plant::derivatives`] under the total torque `tau`.
+    pub fn derivatives_torque(&mut self, tau: &Vector6<f64>, dx: &mut [f64]) {
+        let qdd = self.acceleration(tau);
         dx[..6].copy_from_slice(self.state.qd.as_slice());
         dx[6..12].copy_from_slice(qdd.as_slice());
     }

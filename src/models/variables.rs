@@ -207,6 +207,8 @@ pub struct Builder {
     /// (state, derivative, extra dependencies) runs, element by element.
     states: Vec<(Group, Group, Vec<Group>)>,
     me: MeView,
+    /// Prepended to every name declared ([`Builder::prefix`]).
+    prefix: String,
 }
 
 /// One declaration being built (fluent): `b.input("q", Shape::Vector(6)).unit("rad").add()`.
@@ -234,7 +236,14 @@ impl Builder {
             default_tolerance: None,
             states: Vec::new(),
             me: MeView::default(),
+            prefix: String::new(),
         }
+    }
+
+    /// Prefix the names of the following declarations (`"controller."`: a block's parameters
+    /// inside a composed model); `""` ends it.
+    pub fn prefix(&mut self, prefix: &str) {
+        self.prefix = prefix.to_string();
     }
 
     /// Model Exchange: `state` (a run of Real variables) is a continuous state whose time
@@ -273,6 +282,8 @@ impl Builder {
         causality: Causality,
         variability: Variability,
     ) -> Decl<'_> {
+        let name = format!("{}{name}", self.prefix);
+        let name = name.as_str();
         let names = match shape {
             Shape::Scalar => vec![name.to_string()],
             Shape::Vector(n) => vector_names(name, n),
