@@ -1,6 +1,9 @@
-"""The collision experiment as one FMU: fmucontainer (fmu_manipulation_toolbox) packs the chain of
-examples/chain.py into an FMI 2.0 Co-Simulation FMU whose own library runs the four FMUs natively,
-so a tool takes the whole experiment as one block.
+"""The collision experiment as one FMU made of FMUs: fmucontainer (fmu_manipulation_toolbox) packs
+the chain of examples/chain.py into an FMI 2.0 Co-Simulation FMU whose own library runs the four
+FMUs natively, so a tool takes the whole experiment as one block. The SSP-composition example:
+the native `fmu/UR10e_CollisionExperiment.fmu` of `cargo run --release` is the same experiment
+as a model of ours (parameters, FMU state, Model Exchange, glibc 2.17); this container is
+`fmu/container/UR10e_CollisionContainer.fmu` (docs/container.md).
 
     UR10e_CircleTrajectory -> UR10e_IK -> UR10e_ComputedTorque -> UR10e (plant, built-in observer)
 
@@ -14,7 +17,7 @@ container's outputs are those of chain.run one step later, bit for bit. At initi
 fmucontainer orders the FMUs along the links (trajectory, IK, plant, controller), cutting the
 feedback loop before the plant, whose outputs do not depend on its torques.
 
-    .venv/bin/python examples/container.py [--fmu fmu/UR10e_CollisionExperiment.fmu] [--run]
+    .venv/bin/python examples/container.py [--fmu fmu/container/UR10e_CollisionContainer.fmu] [--run]
         [--runs 5]
 
 `--run` simulates 5 s with fmpy (20 N.m on joint 2 from 2.0 s to 2.5 s through `tau_ext[2]`) at
@@ -43,7 +46,7 @@ import chain
 from chain import POSE, TRAJ_OUT, Setup
 from fmu_session import ROOT, Fmu, vec
 
-NAME = 'UR10e_CollisionExperiment'
+NAME = 'UR10e_CollisionContainer'
 H = 1e-3  # the container's internal step, s (the chain's communication step)
 JOINT, MAGNITUDE, ONSET, END = 2, 20.0, 2.0, 2.5  # the push: N.m on joint 2 from 2.0 s to 2.5 s
 # Sequential mode steps the FMUs in this order, each with the outputs the previous ones just
@@ -221,7 +224,7 @@ def first_alarm(t, collision, joint):
 
 def main():
     ap = _cli.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument('--fmu', default=os.path.join(ROOT, 'fmu', NAME + '.fmu'))
+    ap.add_argument('--fmu', default=os.path.join(ROOT, 'fmu', 'container', NAME + '.fmu'))
     ap.add_argument('--run', action='store_true')
     ap.add_argument('--runs', type=_cli.positive(int), default=5)
     args = ap.parse_args()

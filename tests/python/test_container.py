@@ -100,3 +100,29 @@ def test_three_steps_give_the_1ms_loop(built):
     native = container.run_native(path, STOP)
     res = container.run(path, STOP)
     assert np.array_equal(native["outputs"], res["outputs"][-1])
+
+
+def test_container_equals_the_native_experiment_where_both_are_defined(built):
+    """fmu/UR10e_CollisionExperiment.fmu (cargo run --release) against the container, the push
+    through the container's tau_ext and the native FMU's contact.*: the container's row k (after
+    its step to t_k + h) is the native FMU's point k + 1, bit for bit for the joint state, the TCP
+    pose and the torques; the residual is the plant's built-in observer in the container and the
+    separate observer in the native FMU, both on the plant's own model."""
+    path, _, _ = built
+    res = container.run(path, STOP)
+    n = res["outputs"].shape[0]
+    names = container.ROBOT_OUT + vec("tau")
+    fmu = Fmu("UR10e_CollisionExperiment", {"contact.joint": container.JOINT, "contact.magnitude": container.MAGNITUDE,
+                                            "contact.start": container.ONSET,
+                                            "contact.duration": container.END - container.ONSET}).start()
+    port = fmu.port(names)
+    mine = np.empty((n, len(names)))
+    for k in range(n):
+        fmu.step(k * container.H, container.H)
+        mine[k] = port.get()
+    fmu.close()
+    r = slice(19, 25)  # q, qd, pose (19), r (6), tau (6)
+    same = np.ones(len(names), bool)
+    same[r] = False
+    assert np.array_equal(mine[:, same], res["outputs"][:, same])
+    assert np.abs(mine[:, r] - res["outputs"][:, r]).max() < 1e-9
