@@ -5,8 +5,9 @@ same parameters, whatever the campaign size): payload mass and centre of mass, k
 to the controller and observer; the plant's unmodelled friction (a scale of the document's
 section 4.3.1 friction); the inertia model believed by the controller and by the observer; circle
 period and radius; contact joint (or none, a false-alarm run), magnitude, onset and duration.
-Each scenario is one co-simulation of the FMU chain of examples/chain.py (trajectory, IK,
-computed torque, UR10e plant, UR10e_MomentumObserver) and returns the per-joint residual floor
+Each scenario is one run of the native experiment FMU UR10e_CollisionExperiment (the chain of
+examples/chain.py in one library: trajectory, IK, computed torque, UR10e plant, momentum
+observer; `--engine chain` runs the five FMUs from Python instead, with the same table) and returns the per-joint residual floor
 outside the contact, the peak residual during it, and for each candidate threshold scale (times
 the observer's default thresholds [5, 5, 5, 2, 2, 2] N.m) the first alarm time and joint and the
 false alarms.
@@ -156,17 +157,23 @@ def evaluate(p, t, r, base=DEFAULT_THRESHOLD):
     return out
 
 
-def simulate(p, calibration=None):
+# How a scenario runs: 'native' = the one FMU UR10e_CollisionExperiment (chain.run_native),
+# 'chain' = the five-FMU Python loop (chain.run); the same table either way (--engine).
+ENGINE = 'native'
+
+
+def simulate(p, calibration=None, engine=None):
     """One scenario: co-simulate, evaluate. Returns (row, (wall seconds, CPU seconds))."""
     wall, cpu = time.perf_counter(), time.process_time()
-    log = chain.run(setup_of(p, calibration=calibration), full=False)
+    setup = setup_of(p, calibration=calibration)
+    log = chain.run(setup, full=False) if (engine or ENGINE) == 'chain' else chain.run_native(setup)
     row = evaluate(p, log['t'], log['r'], base_threshold(calibration))
     return row, (time.perf_counter() - wall, time.process_time() - cpu)
 
 
-def simulate_batch(batch, calibration=None):
+def simulate_batch(batch, calibration=None, engine=None):
     """Several scenarios in one task: [(row, seconds), ...]."""
-    return [simulate(p, calibration) for p in batch]
+    return [simulate(p, calibration, engine) for p in batch]
 
 
 def columns():
@@ -206,7 +213,7 @@ def _worker_can_run(examples):
     fs = importlib.import_module('fmu_session')
     return all(os.path.isfile(os.path.join(fs.ROOT, 'fmu', f + '.fmu')) for f in
                ('UR10e', 'UR10e_CircleTrajectory', 'UR10e_IK', 'UR10e_ComputedTorque', 'UR10e_MomentumObserver',
-                'UR10e_InverseDynamics'))
+                'UR10e_InverseDynamics', 'UR10e_CollisionExperiment'))
 
 
 def run_dask(params, client, progress=True, on_result=None, batch=1):
@@ -222,7 +229,7 @@ def run_dask(params, client, progress=True, on_result=None, batch=1):
     batches = [params[k:k + batch] for k in range(0, len(params), batch)]
     keys = [f"ur10e-scenario-{b[0]['seed']}-{b[0]['index']}" + (f"-{b[-1]['index']}" if len(b) > 1 else '')
             for b in batches]
-    futures = client.map(simulate_batch, batches, calibration=CALIBRATION, key=keys, retries=2)
+    futures = client.map(simulate_batch, batches, calibration=CALIBRATION, engine=ENGINE, key=keys, retries=2)
     rows, seconds, duplicates = {}, {}, 0
     bar = _bar(len(params), 'dask') if progress else None
     for fut in as_completed(futures):
@@ -552,6 +559,9 @@ def main(argv=None):
     ap.add_argument('--calibration', metavar='FILE.ssv',
                     help='a calibration of `cargo run --release --bin calibrate` (.ssv or .json) '
                          'applied to every scenario; candidate thresholds scale its recommended ones')
+    ap.add_argument('--engine', choices=('native', 'chain'), default='native',
+                    help='native: each scenario on the one FMU UR10e_CollisionExperiment (default); '
+                         'chain: the five-FMU loop of examples/chain.py (same table, about 7 times slower)')
     args = ap.parse_args(argv)
     _cli.require('matplotlib', 'tqdm')
     if args.start < 0:
@@ -565,9 +575,10 @@ def main(argv=None):
         if not args.serial:
             _cli.require('dask', 'distributed')
     if not args.from_table or args.verify:
-        _cli.require_fmus(*chain.FMUS)
-    global CALIBRATION
+        _cli.require_fmus(*chain.FMUS, chain.experiment())
+    global CALIBRATION, ENGINE
     CALIBRATION = None
+    ENGINE = args.engine
     if args.calibration:
         CALIBRATION = calibration_set.load_or_exit(args.calibration, 'campaign')
     params = scenarios(args.scenarios, args.seed, args.start)

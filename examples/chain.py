@@ -22,6 +22,7 @@ An external torque `contact_magnitude` on joint `contact_joint` is applied at th
 points `contact_onset <= t < contact_onset + contact_duration` (zero-order hold, INTERFACE.md).
 """
 
+import ctypes
 import dataclasses
 import math
 import time
@@ -223,6 +224,77 @@ def run(setup, full=True, progress=None):
     for f in fmus:
         f.close()
     return out
+
+
+def experiment(robot='UR10e'):
+    """The identifier of the native experiment FMU of `robot` (src/models/experiment.rs)."""
+    return f'{robot}_CollisionExperiment'
+
+
+def _prefixed(prefix, params):
+    return {prefix + k: v for k, v in calibration_set.expand_into(params, {}).items()}
+
+
+def native_params(setup):
+    """The start values of `<robot>_CollisionExperiment` for `setup`: the same circle, plant,
+    controller and observer models, contact and plant substep as run() gives the five FMUs."""
+    p = {'circle.period': setup.period}
+    if setup.radius is not None:
+        p['circle.radius'] = setup.radius
+    p.update(_prefixed('plant.', setup.plant_params()))
+    p.update(_prefixed('controller.', setup.believed(setup.ctl_inertia)))
+    p.update(_prefixed('observer.', setup.observer_params()))
+    if setup.step_max:
+        p['plant.step_max'] = setup.step_max
+    else:  # plant_step_max's rule, applied inside at the start state
+        p['plant.friction_safe_step'] = True
+    if setup.contact_joint:
+        p.update({'contact.joint': setup.contact_joint, 'contact.magnitude': setup.contact_magnitude,
+                  'contact.start': setup.contact_onset, 'contact.duration': setup.contact_duration})
+    return p
+
+
+# One instance per FMU and process, reset between runs (run_native).
+_NATIVE = {}
+
+
+def _native_instance(name, start_values, path=None):
+    """The process's instance of `name`, reset and started with `start_values`."""
+    key = (name, path)
+    fmu = _NATIVE.get(key)
+    if fmu is None:
+        fmu = _NATIVE[key] = Fmu(name, start_values, path=path)
+    else:
+        fmu.reset(start_values)
+    return fmu.start()
+
+
+def run_native(setup, path=None):
+    """run(setup, full=False) on the native experiment FMU: the residual read at every point of
+    the setup's step h (two ctypes calls per step, no Python between the five blocks), on one
+    instance per process reset between runs. Returns the same dict as run(full=False): t, r,
+    the times."""
+    h = setup.h
+    n = int(round(setup.stop / h))
+    fmu = _native_instance(experiment(setup.robot), native_params(setup), path)
+    lib, comp = fmu.fmu.dll, fmu.fmu.component
+    do_step, get_real = lib.fmi2DoStep, lib.fmi2GetReal
+    do_step.argtypes = [ctypes.c_void_p, ctypes.c_double, ctypes.c_double, ctypes.c_int]
+    get_real.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_size_t, ctypes.c_void_p]
+    vr = (ctypes.c_uint * 6)(*fmu.refs(vec('r')))
+    t = np.arange(n) * h
+    r = np.empty((n, 6))
+    ptr = r.ctypes.data
+    wall, cpu = time.perf_counter(), time.process_time()
+    for k in range(n):
+        if get_real(comp, vr, 6, ptr + 48 * k) or do_step(comp, t[k], h, 1):
+            _NATIVE.pop((experiment(setup.robot), path), None)
+            fmu.close()
+            raise RuntimeError(f'{experiment(setup.robot)} failed at t = {t[k]} s: {fmu.warnings()}')
+    wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
+    warnings = fmu.warnings()
+    return {'t': t, 'r': r, 'wall_time': wall, 'cpu_time': cpu, 'real_time_factor': setup.stop / wall,
+            'plant_warnings': warnings}
 
 
 def first_crossing(t, x, level, start=0.0, stop=math.inf):

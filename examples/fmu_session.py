@@ -117,17 +117,29 @@ class Fmu:
                              modelIdentifier=self.md.coSimulation.modelIdentifier,
                              instanceName=self.instance_name)
         self.fmu.instantiate(callbacks=_CALLBACKS)
+        self.types = {v.name: v.type for v in self.md.modelVariables}
+        self._setup(start_values)
+
+    def _setup(self, start_values):
         self.fmu.setupExperiment(startTime=0.0)
-        types = {v.name: v.type for v in self.md.modelVariables}
         for k, v in expand(start_values).items():
-            if types[k] == 'Integer':
+            if self.types[k] == 'Integer':
                 self.fmu.setInteger([self.vr[k]], [int(v)])
-            elif types[k] == 'Boolean':
+            elif self.types[k] == 'Boolean':
                 self.fmu.setBoolean([self.vr[k]], [bool(v)])
             else:
                 self.fmu.setReal([self.vr[k]], [float(v)])
         self.fmu.enterInitializationMode()
         self.started = False
+
+    def reset(self, start_values=None):
+        """fmi2Reset, then set up at t = 0 with `start_values` as a new instance would be (in
+        initialization mode: call `start()`). Cheaper than a new instance, whose first call
+        into a freshly loaded library builds its tables again (about 14 ms)."""
+        self.fmu.reset()
+        LOG[self.instance_name] = []
+        self._setup(start_values)
+        return self
 
     def start(self):
         self.fmu.exitInitializationMode()

@@ -1,6 +1,6 @@
 """Threshold-calibration campaigns (examples/campaign.py): reproducible sampling, the same table
-serially and on a 2-worker Dask LocalCluster (reached by address, as an existing cluster), no
-scenario lost or duplicated when a worker process is killed mid-campaign, and recommended
+on the native experiment FMU and on the five-FMU chain, serially and on a 2-worker Dask
+LocalCluster (reached by address, as an existing cluster), no scenario lost or duplicated when a worker process is killed mid-campaign, and recommended
 thresholds that the observer FMU itself confirms give no false alarm on the no-contact runs."""
 
 import math
@@ -54,6 +54,13 @@ def test_sampling_is_deterministic_and_independent_of_the_campaign_size():
     joints = np.bincount([p["contact_joint"] for p in big], minlength=7)
     assert 0.15 < joints[0] / len(big) < 0.35 and np.all(joints[1:] > 25), joints
     assert 0.4 < np.mean([p["payload_known"] for p in big]) < 0.6
+
+
+def test_the_native_fmu_and_the_five_fmu_chain_give_the_same_table(serial, tmp_path):
+    """Each scenario on UR10e_CollisionExperiment (the default engine) and on the five-FMU loop of
+    examples/chain.py: byte-identical tables."""
+    rows = [campaign.simulate(p, engine="chain")[0] for p in campaign.scenarios(N, SEED)]
+    assert table_text(rows, tmp_path / "chain.csv") == table_text(serial, tmp_path / "native.csv")
 
 
 def test_serial_and_two_worker_cluster_by_address_give_the_same_table(serial, cluster, tmp_path):
