@@ -1362,13 +1362,8 @@ fn unsupported_functions_answer_error() {
         let dv = [1.0f64];
         let mut out = [0.0f64];
         let outp = out.as_mut_ptr();
-        let calls: [Call; 4] = [
-            (
-                "fmi2GetDirectionalDerivative",
-                Box::new(|| unsafe {
-                    (a.get_directional_derivative)(i.c, &vout, 1, &vin, 1, dv.as_ptr(), outp)
-                }),
-            ),
+        // (fmi2GetDirectionalDerivative where a model provides none: tests/fmi_derivatives.rs.)
+        let calls: [Call; 3] = [
             (
                 "fmi2SetRealInputDerivatives",
                 Box::new(|| unsafe {

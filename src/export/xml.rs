@@ -2,7 +2,9 @@
 
 use super::guid::interface_guid;
 use super::units::{base_unit, BASE_NAMES};
-use crate::models::variables::{Causality, LogCategory, ModelInfo, VarType, LOG_CATEGORIES};
+use crate::models::variables::{
+    Causality, DependencyKind, LogCategory, ModelInfo, VarType, LOG_CATEGORIES,
+};
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 use std::io::Cursor;
@@ -52,14 +54,30 @@ fn open(w: &mut W, name: &str, attrs: &[(&str, &str)]) -> std::io::Result<()> {
     w.write_event(Event::Start(start(name, attrs)))
 }
 
-/// A ModelStructure list: one `<Unknown>` per (value reference, dependencies); the index is the
-/// 1-based position in ModelVariables, which is the value reference plus one.
-fn unknowns(w: &mut W, list: &str, items: &[(u32, &[u32])]) -> std::io::Result<()> {
+/// A ModelStructure list: one `<Unknown>` per (value reference, dependencies, their kinds);
+/// the index is the 1-based position in ModelVariables, which is the value reference plus one.
+/// `dependenciesKind` is written only where some dependency is not `dependent` (absent, the
+/// standard's default is that every dependency is `dependent`).
+fn unknowns(
+    w: &mut W,
+    list: &str,
+    items: &[(u32, &[u32], &[DependencyKind])],
+) -> std::io::Result<()> {
     open(w, list, &[])?;
-    for (vr, depends) in items {
+    for (vr, depends, kinds) in items {
         let index = (vr + 1).to_string();
         let deps = join(depends);
-        empty(w, "Unknown", &[("index", &index), ("dependencies", &deps)])?;
+        let mut attrs = vec![("index", index.as_str()), ("dependencies", deps.as_str())];
+        let special = kinds.iter().any(|k| *k != DependencyKind::Dependent);
+        let kinds = kinds
+            .iter()
+            .map(|k| k.xml_name())
+            .collect::<Vec<_>>()
+            .join(" ");
+        if special {
+            attrs.push(("dependenciesKind", &kinds));
+        }
+        empty(w, "Unknown", &attrs)?;
     }
     close(w, list)
 }
@@ -94,6 +112,11 @@ fn render(info: &ModelInfo) -> std::io::Result<String> {
     )?;
     // The same library serves both interfaces (schema order: ModelExchange first).
     let no_completed_step = (!info.me.needs_completed_integrator_step).to_string();
+    let provides = if info.directional_derivatives {
+        "true"
+    } else {
+        "false"
+    };
     empty(
         &mut w,
         "ModelExchange",
@@ -105,7 +128,7 @@ fn render(info: &ModelInfo) -> std::io::Result<String> {
             ("canNotUseMemoryManagementFunctions", "true"),
             ("canGetAndSetFMUstate", "true"),
             ("canSerializeFMUstate", "true"),
-            ("providesDirectionalDerivative", "false"),
+            ("providesDirectionalDerivative", provides),
         ],
     )?;
     empty(
@@ -122,7 +145,7 @@ fn render(info: &ModelInfo) -> std::io::Result<String> {
             ("canNotUseMemoryManagementFunctions", "true"),
             ("canGetAndSetFMUstate", "true"),
             ("canSerializeFMUstate", "true"),
-            ("providesDirectionalDerivative", "false"),
+            ("providesDirectionalDerivative", provides),
         ],
     )?;
     open(&mut w, "UnitDefinitions", &[])?;
@@ -208,20 +231,23 @@ fn render(info: &ModelInfo) -> std::io::Result<String> {
         .iter()
         .filter(|v| v.causality == Causality::Output)
         .collect();
-    let out: Vec<_> = outputs.iter().map(|v| (v.vr, &v.depends[..])).collect();
+    let out: Vec<_> = outputs
+        .iter()
+        .map(|v| (v.vr, &v.depends[..], &[][..]))
+        .collect();
     unknowns(&mut w, "Outputs", &out)?;
     if !info.me.states.is_empty() {
         let der: Vec<_> = info
             .me
             .states
             .iter()
-            .map(|s| (s.derivative, &s.depends[..]))
+            .map(|s| (s.derivative, &s.depends[..], &s.kinds[..]))
             .collect();
         unknowns(&mut w, "Derivatives", &der)?;
     }
     let init: Vec<_> = outputs
         .iter()
-        .map(|v| (v.vr, &v.initial_depends[..]))
+        .map(|v| (v.vr, &v.initial_depends[..], &[][..]))
         .collect();
     unknowns(&mut w, "InitialUnknowns", &init)?;
     close(&mut w, "ModelStructure")?;

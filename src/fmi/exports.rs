@@ -552,15 +552,33 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
-    _vUnknown_ref: *const fmi2ValueReference,
-    _nUnknown: size_t,
-    _vKnown_ref: *const fmi2ValueReference,
-    _nKnown: size_t,
-    _dvKnown: *const fmi2Real,
-    _dvUnknown: *mut fmi2Real,
+    vUnknown_ref: *const fmi2ValueReference,
+    nUnknown: size_t,
+    vKnown_ref: *const fmi2ValueReference,
+    nKnown: size_t,
+    dvKnown: *const fmi2Real,
+    dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    with(c, "fmi2GetDirectionalDerivative", |s| {
-        s.fail("fmi2GetDirectionalDerivative is not provided by this FMU (providesDirectionalDerivative = false).")
+    const F: &str = "fmi2GetDirectionalDerivative";
+    with(c, F, |s| {
+        if let Err(st) = plausible_count(s, F, nUnknown, Some(VarType::Real))
+            .and_then(|()| plausible_count(s, F, nKnown, Some(VarType::Real)))
+        {
+            return st;
+        }
+        let Some(unknowns) = slice(vUnknown_ref, nUnknown) else {
+            return null_argument(s, F, "vUnknown_ref");
+        };
+        let Some(knowns) = slice(vKnown_ref, nKnown) else {
+            return null_argument(s, F, "vKnown_ref");
+        };
+        let Some(seed) = slice(dvKnown, nKnown) else {
+            return null_argument(s, F, "dvKnown");
+        };
+        let Some(out) = slice_mut(dvUnknown, nUnknown) else {
+            return null_argument(s, F, "dvUnknown");
+        };
+        s.directional_derivative(unknowns, knowns, seed, out)
     })
 }
 

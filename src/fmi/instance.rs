@@ -7,6 +7,7 @@
 use super::ffi::{fmi2LastSuccessfulTime, fmi2Status, fmi2Terminated};
 use super::logger::{Logger, ModelLog};
 use super::state::{self, Snapshot};
+use crate::models::jacobian::Jacobian;
 use crate::models::variables::{Causality, ModelInfo, Values, VarDecl, VarType, Variability};
 use crate::models::Model;
 
@@ -112,6 +113,7 @@ pub enum Call {
     GetContinuousStates,
     GetDerivatives,
     GetNominalsOfContinuousStates,
+    GetDirectionalDerivative,
 }
 
 impl Interface {
@@ -150,9 +152,18 @@ impl Interface {
                 Error,
             ],
             (CS, DoStep) => &[StepComplete],
+            // (FMI 2.0, 4.2.4: as fmi2GetReal.)
+            (CS, GetDirectionalDerivative) => &[
+                InitializationMode,
+                StepComplete,
+                StepFailed,
+                Terminated,
+                Error,
+            ],
             (CS, Status) => &[StepComplete, StepFailed, Terminated],
             (ME, Terminate | EnterEventMode | SetTime) => &[EventMode, ContinuousTimeMode],
-            (ME, Get | GetContinuousStates) => &[
+            // (FMI 2.0, 3.2.3: fmi2GetDirectionalDerivative as fmi2GetReal.)
+            (ME, Get | GetContinuousStates | GetDirectionalDerivative) => &[
                 InitializationMode,
                 EventMode,
                 ContinuousTimeMode,
@@ -312,6 +323,14 @@ pub trait Slave {
     fn enter_continuous_time_mode(&mut self) -> fmi2Status;
     /// `(status, enterEventMode, terminateSimulation)`.
     fn completed_integrator_step(&mut self) -> (fmi2Status, bool, bool);
+    /// fmi2GetDirectionalDerivative: `out[i] = sum_j d unknowns[i] / d knowns[j] * seed[j]`.
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> fmi2Status;
 }
 
 /// The tolerance on a communication point or on the stop time at time `t` (INTERFACE.md).
@@ -397,6 +416,11 @@ pub struct Instance<M: Model> {
     backup_values: Values,
     /// Model Exchange: the time events taken (the next is at `start_time + events * period`).
     events: u64,
+    /// The model's Jacobian (where it provides one: [`Model::jacobian`]), sized at
+    /// instantiation, and whether it is the one of the current point (cleared by every set,
+    /// time, state, step, event and FMU-state restore, wherever the outputs go stale).
+    jac: Option<Box<Jacobian>>,
+    jac_valid: bool,
 }
 
 /// Whether `x` is an acceptable value of `v` (finite, within the magnitude bound and the declared
@@ -448,6 +472,10 @@ impl<M: Model> Instance<M> {
             model,
             dirty: true,
             events: 0,
+            jac: info
+                .directional_derivatives
+                .then(|| Box::new(Jacobian::new(info, interface == Interface::ModelExchange))),
+            jac_valid: false,
         }
     }
 
@@ -721,6 +749,7 @@ impl<M: Model> Slave for Instance<M> {
         }
         self.phase = Phase::InitializationMode;
         self.dirty = true;
+        self.jac_valid = false;
         OK
     }
 
@@ -733,6 +762,7 @@ impl<M: Model> Slave for Instance<M> {
             .start(&self.values, &mut log, self.start_time, true);
         self.model.evaluate(&mut self.values, &mut log);
         self.dirty = false;
+        self.jac_valid = false;
         self.time = self.start_time;
         self.last_successful_time = self.start_time;
         self.events = 0;
@@ -762,6 +792,7 @@ impl<M: Model> Slave for Instance<M> {
         self.time = 0.0;
         self.last_successful_time = 0.0;
         self.dirty = true;
+        self.jac_valid = false;
         OK
     }
 
@@ -839,6 +870,7 @@ impl<M: Model> Slave for Instance<M> {
         }
         if !vrs.is_empty() {
             self.dirty = true;
+            self.jac_valid = false;
         }
         OK
     }
@@ -885,6 +917,7 @@ impl<M: Model> Slave for Instance<M> {
         self.last_successful_time = snap.last_successful_time;
         self.events = snap.events;
         self.dirty = true;
+        self.jac_valid = false;
         OK
     }
 
@@ -943,6 +976,7 @@ impl<M: Model> Slave for Instance<M> {
                 self.time = end;
                 self.last_successful_time = self.time;
                 self.dirty |= M::STEP_CHANGES_OUTPUTS;
+                self.jac_valid = false;
                 OK
             }
             Err(why) => {
@@ -1015,6 +1049,7 @@ impl<M: Model> Slave for Instance<M> {
         self.last_successful_time = t;
         self.model.set_time(t);
         self.dirty = true;
+        self.jac_valid = false;
         OK
     }
 
@@ -1033,6 +1068,7 @@ impl<M: Model> Slave for Instance<M> {
         }
         self.model.set_states(x);
         self.dirty = true;
+        self.jac_valid = false;
         OK
     }
 
@@ -1106,8 +1142,78 @@ impl<M: Model> Slave for Instance<M> {
         if self.info.me.needs_completed_integrator_step {
             self.refresh();
             self.model.commit(&self.values);
+            self.jac_valid = false;
         }
         (OK, false, false)
+    }
+
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> fmi2Status {
+        const F: &str = "fmi2GetDirectionalDerivative";
+        if let Err(s) = self.in_phase(F, Call::GetDirectionalDerivative) {
+            return s;
+        }
+        let id = self.info.identifier;
+        let Some(jac) = self.jac.as_deref() else {
+            return self.fail(&format!("{F}: {id} provides no directional derivatives (providesDirectionalDerivative = false)."));
+        };
+        let knowns_are = match self.interface {
+            Interface::CoSimulation => "the Real inputs",
+            Interface::ModelExchange => "the Real inputs and the continuous states",
+        };
+        if let Some(&vr) = unknowns.iter().find(|&&vr| jac.row(vr).is_none()) {
+            let what = match self.info.var(vr) {
+                None => format!("value reference {vr} is not a variable of {id}"),
+                Some(v) => format!("{} is not a Real output of {id}", v.name),
+            };
+            return self.fail(&format!("{F}: {what}; the unknowns are the Real outputs (and state derivatives) of the ModelStructure."));
+        }
+        if let Some(&vr) = knowns.iter().find(|&&vr| jac.col(vr).is_none()) {
+            let what = match self.info.var(vr) {
+                None => format!("value reference {vr} is not a variable of {id}"),
+                Some(v) => format!(
+                    "{} is not a known of this {} instance",
+                    v.name,
+                    self.interface.name()
+                ),
+            };
+            return self.fail(&format!("{F}: {what}; the knowns are {knowns_are}."));
+        }
+        if let Some((j, x)) = seed.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+            let name = &self.info.variables[knowns[j] as usize].name;
+            return self.fail(&format!("{F}: the seed {x} for {name} is not finite."));
+        }
+        self.refresh();
+        if !self.jac_valid {
+            let jac = self.jac.as_deref_mut().expect("checked above");
+            jac.clear();
+            if let Err(why) = self.model.jacobian(&self.values, jac) {
+                return self.fail(&format!("{F}: {why}."));
+            }
+            jac.finish();
+            self.jac_valid = true;
+        }
+        let jac = self.jac.as_deref().expect("checked above");
+        for (o, &u) in out.iter_mut().zip(unknowns) {
+            let r = jac.row(u).expect("checked above");
+            *o = knowns
+                .iter()
+                .zip(seed)
+                .map(|(&k, &d)| jac.at(r, jac.col(k).expect("checked above")) * d)
+                .sum();
+        }
+        if let Some(i) = out.iter().position(|x| !x.is_finite()) {
+            let name = &self.info.variables[unknowns[i] as usize].name;
+            return self.fail(&format!(
+                "{F}: the derivative of {name} is not finite at the current point."
+            ));
+        }
+        OK
     }
 
     fn new_discrete_states(&mut self) -> (fmi2Status, EventInfo) {
@@ -1141,11 +1247,13 @@ impl<M: Model> Slave for Instance<M> {
                 }
                 self.events = next;
                 self.dirty = true;
+                self.jac_valid = false;
                 self.refresh();
             }
             info.next_event_time = Some(self.start_time + self.events as f64 * h);
         }
         self.model.commit(&self.values);
+        self.jac_valid = false;
         (OK, info)
     }
 }

@@ -4,6 +4,7 @@ use super::arm::{text, Arm, Ur10e};
 use super::common::{
     accel_unit, declare_quaternion, set_position, set_quaternion, twist_unit, J6, TOOL_REACH,
 };
+use super::jacobian::Jacobian;
 use super::variables::{Builder, Group, ModelInfo, Shape, Values};
 use super::{Log, Model};
 use crate::robot::family::RobotSpec;
@@ -56,9 +57,12 @@ fn declared<A: Arm>() -> &'static (ModelInfo, Layout) {
             b.output(c, Shape::Scalar).unit("m").desc(&format!("TCP position {c} in the base frame at the current time")).init_depends(deps).add()
         };
         let pos = [coord("x", &path), coord("y", &path), coord("z", &[height])];
-        let quat = declare_quaternion(&mut b, &[], &orientation);
+        let quat = declare_quaternion(&mut b, &[], &[], &orientation);
         let twist = b.output("v", J6).units(twist_unit).desc("TCP twist [v; w] in the base frame").init_depends(&path).add();
         let accel = b.output("a", J6).units(accel_unit).desc("Time derivative of the twist").init_depends(&path).add();
+        // No inputs and no states: nothing is a known of fmi2GetDirectionalDerivative (time is
+        // not one), so the Jacobian is empty and trivially exact.
+        b.exact_jacobian();
         let info = b.finish(text::<A>(&format!("{DOC}\n{}", clearances(robot))), text::<A>(EXAMPLE));
         (info, Layout { center, radius, height, period, ramp, orientation, pos, quat, twist, accel })
     })
@@ -164,6 +168,10 @@ impl<A: Arm> Model for CircleTrajectory<A> {
 
     fn do_step(&mut self, _: &mut Values, t: f64, h: f64, _: &mut dyn Log) -> Result<(), String> {
         self.time = t + h;
+        Ok(())
+    }
+
+    fn jacobian(&mut self, _: &Values, _: &mut Jacobian) -> Result<(), String> {
         Ok(())
     }
 

@@ -267,12 +267,20 @@ pub fn home() -> [f64; 6] {
 }
 
 /// The TCP position outputs `x, y, z` (base frame).
-pub fn declare_position(b: &mut Builder, depends: &[Group], init_depends: &[Group]) -> [Group; 3] {
+/// `states`: the continuous states it depends on (Model Exchange), besides the inputs
+/// `depends`.
+pub fn declare_position(
+    b: &mut Builder,
+    depends: &[Group],
+    states: &[Group],
+    init_depends: &[Group],
+) -> [Group; 3] {
     ["x", "y", "z"].map(|c| {
         b.output(c, Shape::Scalar)
             .unit("m")
             .desc(&format!("TCP position {c} in the base frame"))
             .depends(depends)
+            .depends_on_states(states)
             .init_depends(init_depends)
             .add()
     })
@@ -282,6 +290,7 @@ pub fn declare_position(b: &mut Builder, depends: &[Group], init_depends: &[Grou
 pub fn declare_quaternion(
     b: &mut Builder,
     depends: &[Group],
+    states: &[Group],
     init_depends: &[Group],
 ) -> [Group; 4] {
     ["w", "x", "y", "z"].map(|c| {
@@ -294,6 +303,7 @@ pub fn declare_quaternion(
             .unit("1")
             .desc(&desc)
             .depends(depends)
+            .depends_on_states(states)
             .init_depends(init_depends)
             .add()
     })

@@ -5,10 +5,16 @@ use super::common::{
     declare_position, declare_quaternion, home, set_position, set_quaternion, twist_unit,
     ToolParams, J6,
 };
+use super::jacobian::Jacobian;
 use super::variables::{Builder, Group, ModelInfo, Shape, Values};
 use super::{Log, Model};
 use crate::robot::jacobian::{Singularity, TcpKinematics};
+use crate::robot::jacobian_derivatives::{
+    jacobian_hessian, jacobian_matrix, singularity_derivatives, twist_wrt_q,
+};
 use crate::robot::rotation::{matrix_to_rpy, quat_to_rotvec};
+use crate::robot::rotation_derivatives as rotd;
+use nalgebra::{Matrix3x6, RowVector6, SMatrix};
 use std::marker::PhantomData;
 
 pub struct Layout {
@@ -34,7 +40,7 @@ fn declared<A: Arm>() -> &'static (ModelInfo, Layout) {
         let tool = ToolParams::declare(&mut b);
         let dq = [q];
         let tp = tool.all;
-        let pos = declare_position(&mut b, &dq, &tp);
+        let pos = declare_position(&mut b, &dq, &[], &tp);
         let rot = b
             .output("R", Shape::Matrix(3, 3))
             .unit("1")
@@ -42,7 +48,7 @@ fn declared<A: Arm>() -> &'static (ModelInfo, Layout) {
             .depends(&dq)
             .init_depends(&tp)
             .add();
-        let quat = declare_quaternion(&mut b, &dq, &tp);
+        let quat = declare_quaternion(&mut b, &dq, &[], &tp);
         let mut scalar = |name: &str, unit: &'static str, desc: &str| {
             b.output(name, Shape::Scalar).unit(unit).desc(desc).depends(&dq).init_depends(&tp).add()
         };
@@ -88,6 +94,7 @@ fn declared<A: Arm>() -> &'static (ModelInfo, Layout) {
                 "Signed distance of the wrist centre from the plane of the first two joint axes: zero at the shoulder singularity",
             ),
         ];
+        b.exact_jacobian();
         let info = b.finish(text::<A>(DOC), text::<A>(EXAMPLE));
         (info, Layout { q, qd, tool, pos, rot, quat, rpy, rotvec, jac, twist, det, singularity })
     })
@@ -160,6 +167,41 @@ impl<A: Arm> Model for ForwardKinematics<A> {
     }
 
     fn do_step(&mut self, _: &mut Values, _: f64, _: f64, _: &mut dyn Log) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// Every Real output with respect to `q` (and `v` with respect to `qd`, which is `J`).
+    fn jacobian(&mut self, v: &Values, jac: &mut Jacobian) -> Result<(), String> {
+        let l = &declared::<A>().1;
+        let dh = A::SPEC.dh();
+        let q = v.vector::<6>(l.q);
+        let qd = v.vector::<6>(l.qd);
+        let k = TcpKinematics::new(&dh, &q, &l.tool.frame(v));
+        let scalars = |jac: &mut Jacobian, gs: &[Group], d: &dyn Fn(usize) -> RowVector6<f64>| {
+            for (i, g) in gs.iter().enumerate() {
+                jac.block(*g, l.q, &d(i));
+            }
+        };
+        let w: Matrix3x6<f64> = k.jacobian.fixed_view::<3, 6>(3, 0).into_owned();
+        scalars(jac, &l.pos, &|i| k.jacobian.row(i).into_owned());
+        jac.block(l.rot, l.q, &rotd::rotation_matrix(&k.tcp.rot, &w));
+        let quat = k.tcp.quat();
+        let dquat = rotd::quaternion(&quat, &w);
+        scalars(jac, &l.quat, &|i| dquat.row(i).into_owned());
+        let drpy = rotd::roll_pitch_yaw(&k.tcp.rot, &w);
+        scalars(jac, &l.rpy, &|i| drpy.row(i).into_owned());
+        let drv = rotd::rotation_vector(&quat, &dquat);
+        scalars(jac, &l.rotvec, &|i| drv.row(i).into_owned());
+        let h = jacobian_hessian(&k.chain, &k.tcp.pos);
+        let dj: SMatrix<f64, 36, 6> = jacobian_matrix(&h);
+        jac.block(l.jac, l.q, &dj);
+        jac.block(l.twist, l.q, &twist_wrt_q(&h, &qd));
+        jac.block(l.twist, l.qd, &k.jacobian);
+        let sd = singularity_derivatives(&dh, &k.chain);
+        jac.block(l.det, l.q, &sd.det);
+        jac.block(l.singularity[0], l.q, &sd.elbow);
+        jac.block(l.singularity[1], l.q, &sd.wrist);
+        jac.block(l.singularity[2], l.q, &sd.shoulder);
         Ok(())
     }
 

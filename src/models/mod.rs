@@ -11,11 +11,13 @@ pub mod dynamics;
 pub mod fk;
 pub mod ik;
 pub mod inverse_dynamics;
+pub mod jacobian;
 pub mod observer;
 pub mod plant;
 pub mod ur10e;
 pub mod variables;
 
+use jacobian::Jacobian;
 use variables::{ModelInfo, Values};
 
 /// Where a model sends its messages. Warnings reach the master's logger as fmi2Warning
@@ -128,6 +130,25 @@ pub trait Model: Copy + Send + 'static {
     /// Model Exchange: commit the discrete memory at fmi2CompletedIntegratorStep and at every
     /// event (outputs evaluated).
     fn commit(&mut self, _values: &Values) {}
+
+    /// The exact Jacobian of the Real outputs (rows; in Model Exchange they include the state
+    /// derivatives) with respect to the Real inputs and, in Model Exchange, the continuous
+    /// states (columns), at the current point: `values` hold outputs evaluated for the current
+    /// inputs, parameters and states. `jac` comes zeroed; the model writes the blocks of its
+    /// declared dependencies ([`Jacobian::block`]; blocks outside this instance's lists are
+    /// skipped) and nothing else, so every entry it leaves is a structural zero. The rows of
+    /// outputs that are states are the FMI layer's (identity).
+    ///
+    /// A model that implements it declares so ([`variables::Builder::exact_jacobian`]): its
+    /// XML then says `providesDirectionalDerivative="true"`. `Err` (a clause without a final
+    /// period) refuses the point, e.g. a singular pose; the default says the model provides
+    /// none.
+    fn jacobian(&mut self, _values: &Values, _jac: &mut Jacobian) -> Result<(), String> {
+        Err(format!(
+            "{} provides no directional derivatives",
+            Self::info().identifier
+        ))
+    }
 
     /// The model's memory as numbers (for the serialized FMU state).
     fn save(&self, out: &mut Vec<f64>);

@@ -146,12 +146,14 @@ impl PlantOutputs {
             .unit("rad/s2")
             .desc("Joint accelerations for the current state and inputs")
             .depends(&[i.tau, i.tau_ext])
+            .depends_on_states(&[q, qd])
             .init_depends(&init)
             .add();
         let energy = b
             .output("energy", Shape::Scalar)
             .unit("J")
             .desc("Kinetic plus potential energy (potential zero at base height)")
+            .depends_on_states(&[q, qd])
             .init_depends(&[
                 i.q0,
                 i.qd0,

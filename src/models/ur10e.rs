@@ -34,8 +34,8 @@ fn declared<A: Arm>() -> &'static (ModelInfo, Layout) {
         let outputs = PlantOutputs::declare(&mut b, &inputs);
         let mut pose_init = vec![inputs.q0];
         pose_init.extend_from_slice(&tool.all);
-        let pos = declare_position(&mut b, &[], &pose_init);
-        let quat = declare_quaternion(&mut b, &[], &pose_init);
+        let pos = declare_position(&mut b, &[], &[outputs.q], &pose_init);
+        let quat = declare_quaternion(&mut b, &[], &[outputs.q], &pose_init);
         let detection = ObserverOutputs::declare(&mut b, &[]);
         b.default_tolerance(1e-8);
         let info = b.finish(text::<A>(&format!("{PLANT_DOC}\n<h3>Built-in observer</h3>\n{OBSERVER_DOC}")), text::<A>(EXAMPLE));

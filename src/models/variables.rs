@@ -129,14 +129,34 @@ pub const LOG_CATEGORIES: [LogCategory; 6] = [
     LogCategory { name: "logCalls", description: "Every FMI function call with its main arguments." },
 ];
 
+/// How a known enters an unknown (FMI 2.0 `dependenciesKind`): `Dependent` is any function;
+/// `Constant` a constant factor `c * v` (c known before initialization, e.g. `der(q) = qd`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum DependencyKind {
+    Dependent,
+    Constant,
+}
+
+impl DependencyKind {
+    pub fn xml_name(self) -> &'static str {
+        match self {
+            DependencyKind::Dependent => "dependent",
+            DependencyKind::Constant => "constant",
+        }
+    }
+}
+
 /// One continuous state of the Model Exchange view: a Real variable, the variable that is its
 /// time derivative (the XML's `derivative` attribute), and the knowns (states and inputs) the
-/// derivative depends on (the ModelStructure `Derivatives` list).
+/// derivative depends on (the ModelStructure `Derivatives` list), each with its kind.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ContinuousState {
     pub state: u32,
     pub derivative: u32,
     pub depends: Vec<u32>,
+    /// The kind of each of `depends`: `Constant` (factor 1) where the derivative is itself a
+    /// state (`der(q) = qd` on `qd`), else `Dependent`.
+    pub kinds: Vec<DependencyKind>,
 }
 
 /// What a model is in Model Exchange, declared with its variables: its continuous states (in
@@ -165,6 +185,9 @@ pub struct ModelInfo {
     pub default_tolerance: Option<f64>,
     /// The Model Exchange view.
     pub me: MeView,
+    /// The model implements [`crate::models::Model::jacobian`], exact for every pair the
+    /// ModelStructure lists (`providesDirectionalDerivative`).
+    pub directional_derivatives: bool,
 }
 
 impl ModelInfo {
@@ -207,6 +230,7 @@ pub struct Builder {
     /// (state, derivative, extra dependencies) runs, element by element.
     states: Vec<(Group, Group, Vec<Group>)>,
     me: MeView,
+    directional_derivatives: bool,
 }
 
 /// One declaration being built (fluent): `b.input("q", Shape::Vector(6)).unit("rad").add()`.
@@ -222,6 +246,7 @@ pub struct Decl<'b> {
     max: Option<f64>,
     description: String,
     depends: Vec<Group>,
+    state_depends: Vec<Group>,
     initial_depends: Vec<Group>,
 }
 
@@ -234,6 +259,7 @@ impl Builder {
             default_tolerance: None,
             states: Vec::new(),
             me: MeView::default(),
+            directional_derivatives: false,
         }
     }
 
@@ -259,6 +285,12 @@ impl Builder {
     /// (`completedIntegratorStepNotNeeded="false"`).
     pub fn needs_completed_integrator_step(&mut self) {
         self.me.needs_completed_integrator_step = true;
+    }
+
+    /// The model provides its exact Jacobian ([`crate::models::Model::jacobian`]) for every
+    /// declared dependency: `providesDirectionalDerivative="true"`.
+    pub fn exact_jacobian(&mut self) {
+        self.directional_derivatives = true;
     }
 
     /// The `DefaultExperiment tolerance` of the model.
@@ -290,6 +322,7 @@ impl Builder {
             max: None,
             description: String::new(),
             depends: Vec::new(),
+            state_depends: Vec::new(),
             initial_depends: Vec::new(),
         }
     }
@@ -321,10 +354,21 @@ impl Builder {
                 }
                 deps.sort_unstable();
                 deps.dedup();
+                let kinds = deps
+                    .iter()
+                    .map(|&k| {
+                        if k == dvr {
+                            DependencyKind::Constant
+                        } else {
+                            DependencyKind::Dependent
+                        }
+                    })
+                    .collect();
                 self.me.states.push(ContinuousState {
                     state: state.at(i),
                     derivative: dvr,
                     depends: deps,
+                    kinds,
                 });
             }
         }
@@ -336,6 +380,7 @@ impl Builder {
             example,
             default_tolerance: self.default_tolerance,
             me: self.me,
+            directional_derivatives: self.directional_derivatives,
         }
     }
 }
@@ -413,6 +458,14 @@ impl Decl<'_> {
         self
     }
 
+    /// Outputs: dependencies on continuous states (Model Exchange's knowns besides the inputs;
+    /// runs declared as states with [`Builder::continuous_state`]). Listed in `<Outputs>` but
+    /// not in `<InitialUnknowns>` (there the states are unknowns themselves).
+    pub fn depends_on_states(mut self, states: &[Group]) -> Self {
+        self.state_depends.extend_from_slice(states);
+        self
+    }
+
     /// Outputs: further dependencies (parameters) in initialization mode.
     pub fn init_depends(mut self, groups: &[Group]) -> Self {
         self.initial_depends.extend_from_slice(groups);
@@ -425,10 +478,11 @@ impl Decl<'_> {
         let first = b.vars.len() as u32;
         let flatten = |gs: &[Group]| gs.iter().flat_map(|g| g.vrs()).collect::<Vec<u32>>();
         let mut depends = flatten(&self.depends);
-        depends.sort_unstable();
-        depends.dedup();
         let mut initial_depends = flatten(&self.initial_depends);
         initial_depends.extend(depends.iter().copied());
+        depends.extend(flatten(&self.state_depends));
+        depends.sort_unstable();
+        depends.dedup();
         initial_depends.sort_unstable();
         initial_depends.dedup();
         let needs_start = self.causality != Causality::Output;

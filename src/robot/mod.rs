@@ -9,10 +9,12 @@ pub mod family;
 pub mod fk;
 pub mod ik;
 pub mod jacobian;
+pub mod jacobian_derivatives;
 pub mod math;
 pub mod observer;
 pub mod params;
 pub mod rotation;
+pub mod rotation_derivatives;
 pub mod spatial;
 #[doc(hidden)]
 pub mod testutil;

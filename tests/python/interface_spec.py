@@ -190,7 +190,8 @@ SPECS = {
     "UR10e_MomentumObserver": spec_observer,
 }
 
-# Direct feedthrough promised by the contract: output (or output prefix) -> input prefixes
+# Dependencies promised by the contract (the ModelStructure's <Outputs>): output -> the knowns
+# it depends on, the inputs (direct feedthrough) and, for Model Exchange, the continuous states
 _POSE = ["x", "y", "z", "quat.w", "quat.x", "quat.y", "quat.z"]
 FEEDTHROUGH = {
     "UR10e_FK": {"x": vec("q"), "R[1,1]": vec("q"), "quat.w": vec("q"), "roll": vec("q"),
@@ -199,8 +200,8 @@ FEEDTHROUGH = {
     "UR10e_IK": {"q[1]": _POSE, "reachable": _POSE, "solutions": _POSE, "valid[1]": _POSE,
                  "q_all[1,1]": _POSE, "position_error": _POSE,
                  "qd[1]": _POSE + vec("v"), "qdd[1]": _POSE + vec("v") + vec("a")},
-    "UR10e_Dynamics": {"q[1]": [], "qd[1]": [], "energy": [],
-                       "qdd[1]": vec("tau") + vec("tau_ext")},
+    "UR10e_Dynamics": {"q[1]": [], "qd[1]": [], "energy": vec("q") + vec("qd"),
+                       "qdd[1]": vec("q") + vec("qd") + vec("tau") + vec("tau_ext")},
     "UR10e_InverseDynamics": {"tau[1]": vec("q") + vec("qd") + vec("qdd"), "M[1,1]": vec("q"),
                               "c[1]": vec("q") + vec("qd"), "g[1]": vec("q")},
     "UR10e_MomentumObserver": {"r[1]": vec("q") + vec("qd"), "collision": vec("q") + vec("qd"),

@@ -25,7 +25,8 @@ def test_model_description_declares_model_exchange(identifier):
     assert me is not None and md.coSimulation is not None
     assert me.modelIdentifier == md.coSimulation.modelIdentifier == identifier
     assert me.canGetAndSetFMUstate and me.canSerializeFMUstate
-    assert not me.providesDirectionalDerivative
+    # (which models provide them: test_derivatives.py)
+    assert me.providesDirectionalDerivative == md.coSimulation.providesDirectionalDerivative
     assert me.needsCompletedIntegratorStep == (identifier == "UR10e_IK")
     assert md.numberOfEventIndicators == 0
     if identifier in PLANTS:
