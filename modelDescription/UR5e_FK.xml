@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="UR5e_FK" guid="{6bc120ee-1f7a-852b-a95a-4c457271d9be}" description="UR5e forward kinematics: TCP pose, orientation in four forms, geometric Jacobian and TCP twist" version="0.1.0" generationTool="ur10e_fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="UR5e_FK" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
-  <CoSimulation modelIdentifier="UR5e_FK" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="UR5e_FK" guid="{7376445c-7ef6-8d25-83ef-88542866339b}" description="UR5e forward kinematics: TCP pose, orientation in four forms, geometric Jacobian and TCP twist" version="0.1.0" generationTool="ur10e_fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="UR5e_FK" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="UR5e_FK" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="rad">
       <BaseUnit rad="1"/>
@@ -295,22 +295,22 @@
     <Outputs>
       <Unknown index="19" dependencies="1 2 3 4 5 6"/>
       <Unknown index="20" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="21" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="21" dependencies="2 3 4 5 6"/>
       <Unknown index="22" dependencies="1 2 3 4 5 6"/>
       <Unknown index="23" dependencies="1 2 3 4 5 6"/>
       <Unknown index="24" dependencies="1 2 3 4 5 6"/>
       <Unknown index="25" dependencies="1 2 3 4 5 6"/>
       <Unknown index="26" dependencies="1 2 3 4 5 6"/>
       <Unknown index="27" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="28" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="29" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="30" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="28" dependencies="2 3 4 5 6"/>
+      <Unknown index="29" dependencies="2 3 4 5 6"/>
+      <Unknown index="30" dependencies="2 3 4 5 6"/>
       <Unknown index="31" dependencies="1 2 3 4 5 6"/>
       <Unknown index="32" dependencies="1 2 3 4 5 6"/>
       <Unknown index="33" dependencies="1 2 3 4 5 6"/>
       <Unknown index="34" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="35" dependencies="2 3 4 5 6"/>
+      <Unknown index="36" dependencies="2 3 4 5 6"/>
       <Unknown index="37" dependencies="1 2 3 4 5 6"/>
       <Unknown index="38" dependencies="1 2 3 4 5 6"/>
       <Unknown index="39" dependencies="1 2 3 4 5 6"/>
@@ -327,60 +327,60 @@
       <Unknown index="50" dependencies="1 2 3 4 5 6"/>
       <Unknown index="51" dependencies="1 2 3 4 5 6"/>
       <Unknown index="52" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="71" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="72" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="73" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="74" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="75" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="76" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies="2 3 4 5 6"/>
+      <Unknown index="55" dependencies="2 3 4 5 6"/>
+      <Unknown index="56" dependencies="2 3 4 5 6"/>
+      <Unknown index="57" dependencies="2 3 4 5 6"/>
+      <Unknown index="58" dependencies="2 3 4 5 6"/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies="1"/>
+      <Unknown index="61" dependencies="1"/>
+      <Unknown index="62" dependencies="1"/>
+      <Unknown index="63" dependencies="1 2 3 4"/>
+      <Unknown index="64" dependencies="1 2 3 4 5"/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies="1"/>
+      <Unknown index="67" dependencies="1"/>
+      <Unknown index="68" dependencies="1"/>
+      <Unknown index="69" dependencies="1 2 3 4"/>
+      <Unknown index="70" dependencies="1 2 3 4 5"/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies="2 3 4"/>
+      <Unknown index="76" dependencies="2 3 4 5"/>
       <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
       <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="83" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="84" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="85" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="86" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="79" dependencies="2 3 4 5 6 8 9 10 11 12"/>
+      <Unknown index="80" dependencies="1 2 3 4 5 8 9 10 11 12"/>
+      <Unknown index="81" dependencies="1 2 3 4 5 8 9 10 11 12"/>
+      <Unknown index="82" dependencies="2 3 4 5 7 11 12"/>
+      <Unknown index="83" dependencies="2 3 4 5"/>
+      <Unknown index="84" dependencies="3"/>
+      <Unknown index="85" dependencies="5"/>
+      <Unknown index="86" dependencies="2 3 4"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="19" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
       <Unknown index="20" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="21" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
+      <Unknown index="21" dependencies="2 3 4 5 6 13 14 15 16 17 18"/>
       <Unknown index="22" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
       <Unknown index="23" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
       <Unknown index="24" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
       <Unknown index="25" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
       <Unknown index="26" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
       <Unknown index="27" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="28" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="29" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="30" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
+      <Unknown index="28" dependencies="2 3 4 5 6 13 14 15 16 17 18"/>
+      <Unknown index="29" dependencies="2 3 4 5 6 13 14 15 16 17 18"/>
+      <Unknown index="30" dependencies="2 3 4 5 6 13 14 15 16 17 18"/>
       <Unknown index="31" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
       <Unknown index="32" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
       <Unknown index="33" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
       <Unknown index="34" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
+      <Unknown index="35" dependencies="2 3 4 5 6 13 14 15 16 17 18"/>
+      <Unknown index="36" dependencies="2 3 4 5 6 13 14 15 16 17 18"/>
       <Unknown index="37" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
       <Unknown index="38" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
       <Unknown index="39" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
@@ -397,40 +397,40 @@
       <Unknown index="50" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
       <Unknown index="51" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
       <Unknown index="52" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="71" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="72" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="73" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="74" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="75" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="76" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
+      <Unknown index="53" dependencies="13 14 15 16 17 18"/>
+      <Unknown index="54" dependencies="2 3 4 5 6 13 14 15 16 17 18"/>
+      <Unknown index="55" dependencies="2 3 4 5 6 13 14 15 16 17 18"/>
+      <Unknown index="56" dependencies="2 3 4 5 6 13 14 15 16 17 18"/>
+      <Unknown index="57" dependencies="2 3 4 5 6 13 14 15 16 17 18"/>
+      <Unknown index="58" dependencies="2 3 4 5 6 13 14 15 16 17 18"/>
+      <Unknown index="59" dependencies="13 14 15 16 17 18"/>
+      <Unknown index="60" dependencies="1 13 14 15 16 17 18"/>
+      <Unknown index="61" dependencies="1 13 14 15 16 17 18"/>
+      <Unknown index="62" dependencies="1 13 14 15 16 17 18"/>
+      <Unknown index="63" dependencies="1 2 3 4 13 14 15 16 17 18"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 13 14 15 16 17 18"/>
+      <Unknown index="65" dependencies="13 14 15 16 17 18"/>
+      <Unknown index="66" dependencies="1 13 14 15 16 17 18"/>
+      <Unknown index="67" dependencies="1 13 14 15 16 17 18"/>
+      <Unknown index="68" dependencies="1 13 14 15 16 17 18"/>
+      <Unknown index="69" dependencies="1 2 3 4 13 14 15 16 17 18"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 13 14 15 16 17 18"/>
+      <Unknown index="71" dependencies="13 14 15 16 17 18"/>
+      <Unknown index="72" dependencies="13 14 15 16 17 18"/>
+      <Unknown index="73" dependencies="13 14 15 16 17 18"/>
+      <Unknown index="74" dependencies="13 14 15 16 17 18"/>
+      <Unknown index="75" dependencies="2 3 4 13 14 15 16 17 18"/>
+      <Unknown index="76" dependencies="2 3 4 5 13 14 15 16 17 18"/>
       <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
       <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
-      <Unknown index="83" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="84" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="85" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="86" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="79" dependencies="2 3 4 5 6 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="80" dependencies="1 2 3 4 5 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="81" dependencies="1 2 3 4 5 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="82" dependencies="2 3 4 5 7 11 12 13 14 15 16 17 18"/>
+      <Unknown index="83" dependencies="2 3 4 5"/>
+      <Unknown index="84" dependencies="3"/>
+      <Unknown index="85" dependencies="5"/>
+      <Unknown index="86" dependencies="2 3 4"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="UR5e_IK" guid="{895f7dd5-4c8f-8fec-8ce0-8970cb4a5716}" description="UR5e analytic inverse kinematics: all eight branches verified by forward kinematics, the solution nearest the previous one, joint rates" version="0.1.0" generationTool="ur10e_fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="UR5e_IK" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
-  <CoSimulation modelIdentifier="UR5e_IK" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="UR5e_IK" guid="{87d69711-542a-85b3-aa9d-50ac89351ec3}" description="UR5e analytic inverse kinematics: all eight branches verified by forward kinematics, the solution nearest the previous one, joint rates" version="0.1.0" generationTool="ur10e_fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="UR5e_IK" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="UR5e_IK" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -368,24 +368,24 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="33" dependencies="1 2 4 5 6 7"/>
       <Unknown index="34" dependencies="1 2 3 4 5 6 7"/>
       <Unknown index="35" dependencies="1 2 3 4 5 6 7"/>
       <Unknown index="36" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13"/>
+      <Unknown index="37" dependencies="1 2 4 5 6 7"/>
+      <Unknown index="38" dependencies="1 2 4 5 6 7"/>
+      <Unknown index="39" dependencies="1 2 4 5 6 7 8 9 11 12 13"/>
       <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13"/>
       <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13"/>
       <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="43" dependencies="1 2 4 5 6 7 8 9 11 12 13"/>
+      <Unknown index="44" dependencies="1 2 4 5 6 7 8 9 11 12 13"/>
+      <Unknown index="45" dependencies="1 2 4 5 6 7 8 9 11 12 13 14 15 17 18 19"/>
       <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
       <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
       <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="49" dependencies="1 2 4 5 6 7 8 9 11 12 13 14 15 17 18 19"/>
+      <Unknown index="50" dependencies="1 2 4 5 6 7 8 9 11 12 13 14 15 17 18 19"/>
       <Unknown index="51" dependencies="1 2 3 4 5 6 7"/>
       <Unknown index="52" dependencies="1 2 3 4 5 6 7"/>
       <Unknown index="53" dependencies="1 2 3 4 5 6 7"/>
@@ -396,76 +396,76 @@
       <Unknown index="58" dependencies="1 2 3 4 5 6 7"/>
       <Unknown index="59" dependencies="1 2 3 4 5 6 7"/>
       <Unknown index="60" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="61" dependencies="1 2 4 5 6 7"/>
       <Unknown index="62" dependencies="1 2 3 4 5 6 7"/>
       <Unknown index="63" dependencies="1 2 3 4 5 6 7"/>
       <Unknown index="64" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="65" dependencies="1 2 4 5 6 7"/>
+      <Unknown index="66" dependencies="1 2 4 5 6 7"/>
+      <Unknown index="67" dependencies="1 2 4 5 6 7"/>
       <Unknown index="68" dependencies="1 2 3 4 5 6 7"/>
       <Unknown index="69" dependencies="1 2 3 4 5 6 7"/>
       <Unknown index="70" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="71" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="72" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="73" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="71" dependencies="1 2 4 5 6 7"/>
+      <Unknown index="72" dependencies="1 2 4 5 6 7"/>
+      <Unknown index="73" dependencies="1 2 4 5 6 7"/>
       <Unknown index="74" dependencies="1 2 3 4 5 6 7"/>
       <Unknown index="75" dependencies="1 2 3 4 5 6 7"/>
       <Unknown index="76" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="77" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="78" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="79" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="77" dependencies="1 2 4 5 6 7"/>
+      <Unknown index="78" dependencies="1 2 4 5 6 7"/>
+      <Unknown index="79" dependencies="1 2 4 5 6 7"/>
       <Unknown index="80" dependencies="1 2 3 4 5 6 7"/>
       <Unknown index="81" dependencies="1 2 3 4 5 6 7"/>
       <Unknown index="82" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="83" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="84" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="85" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="83" dependencies="1 2 4 5 6 7"/>
+      <Unknown index="84" dependencies="1 2 4 5 6 7"/>
+      <Unknown index="85" dependencies="1 2 4 5 6 7"/>
       <Unknown index="86" dependencies="1 2 3 4 5 6 7"/>
       <Unknown index="87" dependencies="1 2 3 4 5 6 7"/>
       <Unknown index="88" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="89" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="90" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="91" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="89" dependencies="1 2 4 5 6 7"/>
+      <Unknown index="90" dependencies="1 2 4 5 6 7"/>
+      <Unknown index="91" dependencies="1 2 4 5 6 7"/>
       <Unknown index="92" dependencies="1 2 3 4 5 6 7"/>
       <Unknown index="93" dependencies="1 2 3 4 5 6 7"/>
       <Unknown index="94" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="95" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="96" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="97" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="95" dependencies="1 2 4 5 6 7"/>
+      <Unknown index="96" dependencies="1 2 4 5 6 7"/>
+      <Unknown index="97" dependencies="1 2 4 5 6 7"/>
       <Unknown index="98" dependencies="1 2 3 4 5 6 7"/>
       <Unknown index="99" dependencies="1 2 3 4 5 6 7"/>
       <Unknown index="100" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="101" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="102" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="103" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="101" dependencies="1 2 4 5 6 7"/>
+      <Unknown index="102" dependencies="1 2 4 5 6 7"/>
+      <Unknown index="103" dependencies="1 2 4 5 6 7"/>
       <Unknown index="104" dependencies="1 2 3 4 5 6 7"/>
       <Unknown index="105" dependencies="1 2 3 4 5 6 7"/>
       <Unknown index="106" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="107" dependencies="1 2 3 4 5 6 7"/>
-      <Unknown index="108" dependencies="1 2 3 4 5 6 7"/>
+      <Unknown index="107" dependencies="1 2 4 5 6 7"/>
+      <Unknown index="108" dependencies="1 2 4 5 6 7"/>
       <Unknown index="109" dependencies="1 2 3 4 5 6 7"/>
       <Unknown index="110" dependencies="1 2 3 4 5 6 7"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="33" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="34" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="35" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="36" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="37" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="38" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="39" dependencies="1 2 4 5 6 7 8 9 11 12 13 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="43" dependencies="1 2 4 5 6 7 8 9 11 12 13 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="44" dependencies="1 2 4 5 6 7 8 9 11 12 13 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="45" dependencies="1 2 4 5 6 7 8 9 11 12 13 14 15 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="49" dependencies="1 2 4 5 6 7 8 9 11 12 13 14 15 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="50" dependencies="1 2 4 5 6 7 8 9 11 12 13 14 15 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="51" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="52" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25"/>
       <Unknown index="53" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25"/>
@@ -476,54 +476,54 @@
       <Unknown index="58" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25"/>
       <Unknown index="59" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25"/>
       <Unknown index="60" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="61" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="62" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="63" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="64" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="65" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="66" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="67" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="68" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="69" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="70" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="71" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="72" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="73" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="71" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="72" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="73" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="74" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="75" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="76" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="77" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="78" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="79" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="77" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="78" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="79" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="80" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="81" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="82" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="83" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="84" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="85" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="83" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="84" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="85" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="86" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="87" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="88" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="89" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="90" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="91" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="89" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="90" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="91" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="92" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="93" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="94" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="95" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="96" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="97" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="95" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="96" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="97" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="98" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="99" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="100" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="101" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="102" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="103" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="101" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="102" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="103" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="104" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="105" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="106" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="107" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="108" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="107" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="108" dependencies="1 2 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="109" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="110" dependencies="1 2 3 4 5 6 7 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
     </InitialUnknowns>

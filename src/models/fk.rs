@@ -2,8 +2,7 @@
 
 use super::arm::{text, Arm, Ur10e};
 use super::common::{
-    declare_position, declare_quaternion, home, set_position, set_quaternion, twist_unit,
-    ToolParams, J6,
+    declare_quaternion, home, set_position, set_quaternion, twist_unit, ToolParams, J6,
 };
 use super::jacobian::Jacobian;
 use super::variables::{Builder, Group, ModelInfo, Shape, Values};
@@ -40,58 +39,95 @@ fn declared<A: Arm>() -> &'static (ModelInfo, Layout) {
         let tool = ToolParams::declare(&mut b);
         let dq = [q];
         let tp = tool.all;
-        let pos = declare_position(&mut b, &dq, &[], &tp);
+        // The exact dependencies follow from the arm's structure (every e-Series arm): axis 1
+        // is the base z axis, so joint 1 changes no z component (z, R[3,*], roll, pitch, J[3,*],
+        // J[6,*], v[3], v[6]); axes 2, 3, 4 are parallel and horizontal (z1 = z2 = z3, moved by
+        // joint 1 only, with no z component); the axis of joint j is moved by joints 1..j-1.
+        let qs = |a: usize, last: usize| Group { first: q.at(a - 1), len: (last + 1 - a) as u32 };
+        let qds = |a: usize, last: usize| Group { first: qd.at(a - 1), len: (last + 1 - a) as u32 };
+        let pos = ["x", "y", "z"].map(|c| {
+            b.output(c, Shape::Scalar)
+                .unit("m")
+                .desc(&format!("TCP position {c} in the base frame"))
+                .depends(&[if c == "z" { qs(2, 6) } else { q }])
+                .init_depends(&tp)
+                .add()
+        });
         let rot = b
             .output("R", Shape::Matrix(3, 3))
             .unit("1")
             .desc("TCP orientation: rotation matrix from the TCP frame to the base frame")
-            .depends(&dq)
+            .depends_each(|e| vec![if e < 6 { q } else { qs(2, 6) }])
             .init_depends(&tp)
             .add();
         let quat = declare_quaternion(&mut b, &dq, &[], &tp);
-        let mut scalar = |name: &str, unit: &'static str, desc: &str| {
-            b.output(name, Shape::Scalar).unit(unit).desc(desc).depends(&dq).init_depends(&tp).add()
+        let mut scalar = |name: &str, unit: &'static str, desc: &str, joints: Group| {
+            b.output(name, Shape::Scalar).unit(unit).desc(desc).depends(&[joints]).init_depends(&tp).add()
         };
         let rpy = [
-            scalar("roll", "rad", "TCP orientation: roll about x, R = Rz(yaw) Ry(pitch) Rx(roll)"),
-            scalar("pitch", "rad", "TCP orientation: pitch about y, in [-pi/2, pi/2]"),
-            scalar("yaw", "rad", "TCP orientation: yaw about z"),
+            // (roll and pitch come from R's third row)
+            scalar("roll", "rad", "TCP orientation: roll about x, R = Rz(yaw) Ry(pitch) Rx(roll)", qs(2, 6)),
+            scalar("pitch", "rad", "TCP orientation: pitch about y, in [-pi/2, pi/2]", qs(2, 6)),
+            scalar("yaw", "rad", "TCP orientation: yaw about z", q),
         ];
         let rotvec = [
-            scalar("rx", "rad", "TCP orientation, rotation vector x (axis times angle, angle in [0, pi])"),
-            scalar("ry", "rad", "TCP orientation, rotation vector y"),
-            scalar("rz", "rad", "TCP orientation, rotation vector z"),
+            scalar("rx", "rad", "TCP orientation, rotation vector x (axis times angle, angle in [0, pi])", q),
+            scalar("ry", "rad", "TCP orientation, rotation vector y", q),
+            scalar("rz", "rad", "TCP orientation, rotation vector z", q),
         ];
+        // J[r, c] (1-based): rows 1-2 on every joint; row 3 the z component of
+        // z_(c-1) x (p - o_(c-1)), zero for c = 1; rows 4-6 the axis z_(c-1).
+        let jac_depends = |r: usize, c: usize| -> Vec<Group> {
+            match (r, c) {
+                (1 | 2, _) => vec![q],
+                (3, 1) => vec![],
+                (3, _) => vec![qs(2, 6)],
+                (_, 1) => vec![],
+                (4 | 5, 2..=4) => vec![qs(1, 1)],
+                (4 | 5, _) => vec![qs(1, c - 1)],
+                (_, 2..=4) => vec![],
+                (_, _) => vec![qs(2, c - 1)],
+            }
+        };
         let jac = b
             .output("J", Shape::Matrix(6, 6))
             .units(|i| if i < 18 { "m" } else { "1" })
             .desc("Geometric Jacobian of the TCP: rows 1-3 linear velocity (m per rad), rows 4-6 angular velocity, base frame")
-            .depends(&dq)
+            .depends_each(|e| jac_depends(e / 6 + 1, e % 6 + 1))
             .init_depends(&tp)
             .add();
         let twist = b
             .output("v", J6)
             .units(twist_unit)
             .desc("TCP twist J qd: linear velocity of the TCP point, then angular velocity, base frame")
-            .depends(&[q, qd])
+            // v[i] = sum_c J[i, c] qd[c], with the structure of J above.
+            .depends_each(|e| match e {
+                0 | 1 => vec![q, qd],
+                2 => vec![qs(2, 6), qds(2, 6)],
+                3 | 4 => vec![qs(1, 5), qds(2, 6)],
+                _ => vec![qs(2, 5), qds(1, 1), qds(5, 6)],
+            })
             .init_depends(&tp)
             .add();
         let det = b
             .output("detJ", Shape::Scalar)
             .unit("m3")
             .desc("Determinant of J: zero at the elbow, wrist and shoulder singularities")
-            .depends(&dq)
+            // a2 a3 sin(q3) sin(q5) shoulder: neither joint 1 nor joint 6 enters.
+            .depends(&[qs(2, 5)])
             .add();
-        let mut sing = |name: &str, unit: &'static str, desc: &str| {
-            b.output(name, Shape::Scalar).unit(unit).desc(desc).depends(&dq).add()
+        let mut sing = |name: &str, unit: &'static str, desc: &str, joints: Group| {
+            b.output(name, Shape::Scalar).unit(unit).desc(desc).depends(&[joints]).add()
         };
         let singularity = [
-            sing("singularity.elbow", "1", "sin(q3): zero with the elbow stretched or folded (workspace boundary)"),
-            sing("singularity.wrist", "1", "sin(q5): zero when the axes of joints 4 and 6 are parallel (interior wrist singularity)"),
+            sing("singularity.elbow", "1", "sin(q3): zero with the elbow stretched or folded (workspace boundary)", qs(3, 3)),
+            sing("singularity.wrist", "1", "sin(q5): zero when the axes of joints 4 and 6 are parallel (interior wrist singularity)", qs(5, 5)),
             sing(
                 "singularity.shoulder",
                 "m",
                 "Signed distance of the wrist centre from the plane of the first two joint axes: zero at the shoulder singularity",
+                // (Invariant under joint 1; the wrist centre is on the axes of joints 5 and 6.)
+                qs(2, 4),
             ),
         ];
         b.exact_jacobian();

@@ -2,10 +2,12 @@
 
 use super::arm::{text, Arm, Ur10e};
 use super::common::{accel_unit, home, twist_unit, ToolParams, J6, JOINT_RANGE};
+use super::jacobian::Jacobian;
 use super::variables::{Builder, Group, ModelInfo, Shape, Values};
 use super::{Log, Model};
 use crate::robot::fk::Frame;
 use crate::robot::ik::{joint_rates, nearest, pose_error, shift_towards, solve, IkSolutions};
+use crate::robot::ik_derivatives::{self as ikd, PoseMatrix};
 use crate::robot::jacobian::TcpKinematics;
 use crate::robot::rotation::Quat;
 use nalgebra::{Vector3, Vector6};
@@ -77,25 +79,37 @@ fn declared<A: Arm>() -> &'static (ModelInfo, Layout) {
         let mut params: Vec<Group> = tool.all.to_vec();
         params.push(q_init);
         params.push(branch);
+        // Joints 1, 5 and 6 do not depend on the target's height z (the wrist centre's
+        // horizontal position and the orientation decide them), nor their rates on v[3], a[3]
+        // (J's row 3 has no joint-1 entry and joints 5, 6 move no z component alone).
+        let no_z: Vec<Group> = [pos[0], pos[1]].into_iter().chain(quat).collect();
+        let except3 = |g: Group| [Group { first: g.first, len: 2 }, Group { first: g.at(3), len: 3 }];
+        let vertical_free = |j: usize| j == 0 || j >= 4;
         let q = b
             .output("q", J6)
             .unit("rad")
             .desc("Chosen solution, each angle shifted by multiples of 2 pi to lie nearest the previous output, within [-2 pi, 2 pi]")
-            .depends(&pose)
+            .depends_each(|j| if vertical_free(j) { no_z.clone() } else { pose.clone() })
             .init_depends(&params)
             .add();
         let qd = b
             .output("qd", J6)
             .unit("rad/s")
             .desc("Joint velocities J(q)^-1 v (damped least squares where |det J| < 1e-9)")
-            .depends(&pose_twist)
+            .depends_each(|j| if vertical_free(j) { [no_z.clone(), except3(twist).to_vec()].concat() } else { pose_twist.clone() })
             .init_depends(&params)
             .add();
         let qdd = b
             .output("qdd", J6)
             .unit("rad/s2")
             .desc("Joint accelerations J(q)^-1 (a - Jdot qd) (damped least squares where |det J| < 1e-9)")
-            .depends(&pose_all)
+            .depends_each(|j| {
+                if vertical_free(j) {
+                    [no_z.clone(), except3(twist).to_vec(), except3(accel).to_vec()].concat()
+                } else {
+                    pose_all.clone()
+                }
+            })
             .init_depends(&params)
             .add();
         let reachable = b
@@ -123,7 +137,7 @@ fn declared<A: Arm>() -> &'static (ModelInfo, Layout) {
             .output("q_all", Shape::Matrix(8, 6))
             .unit("rad")
             .desc("Row b: branch b's solution, angles in (-pi, pi]; zeros where valid[b] is false")
-            .depends(&pose)
+            .depends_each(|e| if vertical_free(e % 6) { no_z.clone() } else { pose.clone() })
             .init_depends(&params)
             .add();
         let position_error = b
@@ -143,6 +157,7 @@ fn declared<A: Arm>() -> &'static (ModelInfo, Layout) {
         // Model Exchange: the reference is a discrete state, committed at completed
         // integrator steps and at events.
         b.needs_completed_integrator_step();
+        b.exact_jacobian();
         let info = b.finish(text::<A>(DOC), text::<A>(EXAMPLE));
         let layout = Layout {
             pos,
@@ -307,6 +322,70 @@ impl<A: Arm> Model for InverseKinematics<A> {
 
     fn do_step(&mut self, v: &mut Values, _: f64, _: f64, _: &mut dyn Log) -> Result<(), String> {
         self.commit(v);
+        Ok(())
+    }
+
+    /// At a reachable target: `q`, `qd`, `qdd` and every valid row of `q_all` through
+    /// `J(q)^-1` ([`crate::robot::ik_derivatives`]), the residuals zero (identically zero at
+    /// an exact solution). Unreachable: `q` is held and `qd`, `qdd` are 0 (zero derivatives),
+    /// the residuals those of the held pose against the target. Refused where a solution the
+    /// outputs hold is singular (`|det J| < 1e-9`).
+    fn jacobian(&mut self, v: &Values, jac: &mut Jacobian) -> Result<(), String> {
+        let l = &declared::<A>().1;
+        let dh = A::SPEC.dh();
+        let tool = l.tool.frame(v);
+        let quat = Quat::from_fn(|i, _| v.scalar(l.quat[i]));
+        if quat.norm() < 1e-12 {
+            return Ok(()); // no target: every output held, zero derivatives
+        }
+        let g = ikd::pose_twist(&quat);
+        let pose_cols: [Group; 7] = [
+            l.pos[0], l.pos[1], l.pos[2], l.quat[0], l.quat[1], l.quat[2], l.quat[3],
+        ];
+        let pose_block = |jac: &mut Jacobian, unknown: Group, m: &PoseMatrix| {
+            for (c, g) in pose_cols.iter().enumerate() {
+                jac.block(unknown, *g, &m.column(c).into_owned());
+            }
+        };
+        let singular = |what: String| {
+            format!("{what} is at a singularity (|det J| < 1e-9): its derivatives with respect to the target do not exist")
+        };
+        for b in 0..8 {
+            if v.get(l.valid.at(b)) == 0.0 {
+                continue;
+            }
+            let qb = Vector6::from_fn(|j, _| v.get(l.q_all.at(6 * b + j)));
+            let k = TcpKinematics::new(&dh, &qb, &tool);
+            let d = ikd::solution(&k, &g)
+                .ok_or_else(|| singular(format!("the solution of branch {}", b + 1)))?;
+            let row = Group {
+                first: l.q_all.at(6 * b),
+                len: 6,
+            };
+            pose_block(jac, row, &d);
+        }
+        let q = v.vector::<6>(l.q);
+        let k = TcpKinematics::new(&dh, &q, &tool);
+        if v.get(l.reachable.first) != 0.0 {
+            let d = ikd::rates(&k, &g, &v.vector::<6>(l.qd), &v.vector::<6>(l.qdd))
+                .ok_or_else(|| singular("the chosen solution q".to_string()))?;
+            pose_block(jac, l.q, &d.q_pose);
+            pose_block(jac, l.qd, &d.qd_pose);
+            jac.block(l.qd, l.twist, &d.qd_v);
+            pose_block(jac, l.qdd, &d.qdd_pose);
+            jac.block(l.qdd, l.twist, &d.qdd_v);
+            jac.block(l.qdd, l.accel, &d.qdd_a);
+        } else {
+            let pos = Vector3::new(v.scalar(l.pos[0]), v.scalar(l.pos[1]), v.scalar(l.pos[2]));
+            let target = Frame::from_quat(pos, &(quat / quat.norm()));
+            let (dpos, dang) = ikd::residuals(&k.tcp, &target, &quat);
+            for (c, g) in pose_cols.iter().enumerate() {
+                jac.set(l.position_error.first, g.first, dpos[c]);
+                if c >= 3 {
+                    jac.set(l.orientation_error.first, g.first, dang[c - 3]);
+                }
+            }
+        }
         Ok(())
     }
 

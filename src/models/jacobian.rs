@@ -210,3 +210,232 @@ mod tests {
         assert!(c.0.is_empty(), "{:?}", c.0);
     }
 }
+
+/// The true sparsity of every model's Jacobian against its declared dependencies.
+#[cfg(test)]
+mod sparsity {
+    use super::*;
+    use crate::models::variables::Values;
+    use crate::models::{visit_all, Model, ModelVisitor, NoLog};
+
+    /// A small deterministic generator (uniform in [-1, 1]).
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> f64 {
+            self.0 = self
+                .0
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+        }
+    }
+
+    /// A random point near the defaults: inputs moved by up to 0.05 (within their ranges),
+    /// gravity tilted (so the base joint matters), and in Model Exchange the states moved by up
+    /// to 0.3. Returns the model with its outputs evaluated there.
+    fn point<M: Model>(rng: &mut Rng, me: bool) -> (M, Values) {
+        let info = M::info();
+        let mut values = Values(info.start_values());
+        for v in &info.variables {
+            if v.ty == VarType::Real && v.causality == Causality::Input {
+                let x = v.start.unwrap_or(0.0) + 0.05 * rng.next();
+                let x = x.clamp(v.min.unwrap_or(f64::MIN), v.max.unwrap_or(f64::MAX));
+                values.set(v.vr, x);
+            }
+            // Parameters that decide which dependencies show: a tilted gravity (else nothing
+            // depends on the base joint), a tool offset (else the flange position not on q6).
+            if v.name == "gravity[1]" || v.name == "gravity[2]" {
+                values.set(v.vr, 2.0 * rng.next());
+            }
+            if v.name.starts_with("tcp.") || v.name.starts_with("payload.com") {
+                values.set(v.vr, 0.1 * rng.next());
+            }
+            if v.name == "payload.mass" {
+                values.set(v.vr, 1.0 + 0.5 * rng.next());
+            }
+        }
+        let mut m = M::new(&values);
+        if me {
+            m.model_exchange();
+        }
+        m.start(&values, &mut NoLog, 0.0, true);
+        if me {
+            let mut x = vec![0.0; info.me.states.len()];
+            m.states(&mut x);
+            for x in x.iter_mut() {
+                *x += 0.3 * rng.next();
+            }
+            m.set_states(&x);
+        }
+        m.evaluate(&mut values, &mut NoLog);
+        (m, values)
+    }
+
+    /// The Jacobian at the point: the model's own where it provides one, else central finite
+    /// differences of its outputs (row-major, rows and columns of [`Jacobian::new`]).
+    fn jacobian_at<M: Model>(m: &M, values: &Values, jac: &mut Jacobian) -> Vec<f64> {
+        if M::info().directional_derivatives {
+            let mut mm = *m;
+            jac.clear();
+            mm.jacobian(values, jac).expect("a regular point");
+            jac.finish();
+            return jac.data.clone();
+        }
+        let (rows, cols) = (jac.rows.clone(), jac.cols.clone());
+        let info = M::info();
+        let states: Vec<u32> = info.me.states.iter().map(|s| s.state).collect();
+        let mut d = vec![0.0; rows.len() * cols.len()];
+        for (j, &k) in cols.iter().enumerate() {
+            let eval = |sign: f64| {
+                let mut mm = *m;
+                let mut vals = values.clone();
+                let h = 1e-6 * values.get(k).abs().max(1.0);
+                if let Some(s) = states.iter().position(|&s| s == k) {
+                    let mut x = vec![0.0; states.len()];
+                    mm.states(&mut x);
+                    x[s] += sign * h;
+                    mm.set_states(&x);
+                } else {
+                    vals.set(k, values.get(k) + sign * h);
+                }
+                mm.evaluate(&mut vals, &mut NoLog);
+                (rows.iter().map(|&r| vals.get(r)).collect::<Vec<f64>>(), h)
+            };
+            let ((plus, h), (minus, _)) = (eval(1.0), eval(-1.0));
+            for i in 0..rows.len() {
+                d[i * cols.len() + j] = (plus[i] - minus[i]) / (2.0 * h);
+            }
+        }
+        d
+    }
+
+    /// What a model declares for row `u`: its `dependencies` in `<Outputs>`, and in Model
+    /// Exchange those of `<Derivatives>` where it is a derivative and itself where it is a state.
+    fn declared(info: &ModelInfo, u: u32, me: bool) -> Vec<u32> {
+        let mut d = info.variables[u as usize].depends.clone();
+        if me {
+            for s in &info.me.states {
+                if s.derivative == u {
+                    d.extend_from_slice(&s.depends);
+                }
+                if s.state == u {
+                    d.push(u);
+                }
+            }
+        }
+        d.sort_unstable();
+        d.dedup();
+        d
+    }
+
+    /// The outputs that depend on their declared knowns also through a switch: IK's residuals
+    /// are zero while the target is reachable and the distance of the held pose from the
+    /// target when it is not, so every pose input changes them (through reachability) but
+    /// their derivatives at a reachable point are zero. Only "nothing undeclared" is checked.
+    pub(crate) fn through_switch_only(info: &ModelInfo, vr: u32) -> bool {
+        let name = &info.variables[vr as usize].name;
+        info.identifier.ends_with("_IK")
+            && (name == "position_error" || name == "orientation_error")
+    }
+
+    fn check<M: Model>(problems: &mut Vec<String>, reports: &mut Vec<String>) {
+        let info = M::info();
+        // The Model Exchange view where there are states (it adds their columns), else CS.
+        let me = !info.me.states.is_empty();
+        let mut jac = Jacobian::new(info, me);
+        let (rows, cols) = (jac.rows.clone(), jac.cols.clone());
+        let mut nonzero = vec![false; rows.len() * cols.len()];
+        // Outputs exactly zero at every point (a row of q_all whose branch holds no solution
+        // there): their declared dependencies cannot show, so they are only reported.
+        let mut always_zero = vec![true; rows.len()];
+        let mut rng = Rng(0x5eed ^ info.identifier.len() as u64);
+        for _ in 0..3 {
+            let (m, values) = point::<M>(&mut rng, me);
+            let d = jacobian_at(&m, &values, &mut jac);
+            for (i, &r) in rows.iter().enumerate() {
+                always_zero[i] &= values.get(r) == 0.0;
+                let row = &d[i * cols.len()..(i + 1) * cols.len()];
+                let scale =
+                    row.iter().fold(1.0f64, |a, x| a.max(x.abs())) * values.get(r).abs().max(1.0);
+                for (j, x) in row.iter().enumerate() {
+                    if x.abs() > 1e-7 * scale {
+                        nonzero[i * cols.len() + j] = true;
+                    }
+                }
+            }
+        }
+        let name = |vr: u32| info.variables[vr as usize].name.clone();
+        for (i, &r) in rows.iter().enumerate() {
+            let want: Vec<u32> = declared(info, r, me)
+                .into_iter()
+                .filter(|k| cols.contains(k))
+                .collect();
+            let got: Vec<u32> = cols
+                .iter()
+                .enumerate()
+                .filter(|(j, _)| nonzero[i * cols.len() + j])
+                .map(|(_, &k)| k)
+                .collect();
+            let missing: Vec<String> = got
+                .iter()
+                .filter(|k| !want.contains(k))
+                .map(|&k| name(k))
+                .collect();
+            let mut spurious: Vec<String> = want
+                .iter()
+                .filter(|k| !got.contains(k))
+                .map(|&k| name(k))
+                .collect();
+            if through_switch_only(info, r) {
+                spurious.clear();
+            }
+            if !missing.is_empty() || !spurious.is_empty() {
+                // A dependency declared but zero is only reported for a model without an
+                // analytic Jacobian (its declaration is refined with its Jacobian); missing
+                // ones fail for every model.
+                let report =
+                    missing.is_empty() && (!info.directional_derivatives || always_zero[i]);
+                let problems: &mut Vec<String> = if report {
+                    &mut *reports
+                } else {
+                    &mut *problems
+                };
+                problems.push(format!(
+                    "{} {}: undeclared {missing:?}, declared but zero {spurious:?}",
+                    info.identifier,
+                    name(r)
+                ));
+            }
+        }
+    }
+
+    /// For every Real output (and state derivative) of every model of every robot, the knowns
+    /// with a nonzero derivative at three random points are exactly the declared
+    /// `dependencies`: the analytic Jacobian where the model provides one, else central
+    /// differences. Nothing may be undeclared; for a model without an analytic Jacobian a
+    /// declared dependency that is zero is printed (not failed) until its Jacobian lands.
+    #[test]
+    fn declared_dependencies_are_the_true_sparsity() {
+        struct Check(Vec<String>, Vec<String>);
+        impl ModelVisitor for Check {
+            fn visit<M: Model>(&mut self) {
+                check::<M>(&mut self.0, &mut self.1);
+            }
+        }
+        let mut c = Check(Vec::new(), Vec::new());
+        visit_all(&mut c);
+        if !c.1.is_empty() {
+            eprintln!(
+                "{} outputs of models without an analytic Jacobian declare dependencies that are zero:\n{}",
+                c.1.len(),
+                c.1.join("\n")
+            );
+        }
+        assert!(
+            c.0.is_empty(),
+            "{} problems:\n{}",
+            c.0.len(),
+            c.0.join("\n")
+        );
+    }
+}

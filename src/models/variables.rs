@@ -246,6 +246,8 @@ pub struct Decl<'b> {
     max: Option<f64>,
     description: String,
     depends: Vec<Group>,
+    /// Per element: dependencies instead of `depends` (where elements differ, as `J[6,6]`).
+    depends_each: Option<Vec<Vec<Group>>>,
     state_depends: Vec<Group>,
     initial_depends: Vec<Group>,
 }
@@ -322,6 +324,7 @@ impl Builder {
             max: None,
             description: String::new(),
             depends: Vec::new(),
+            depends_each: None,
             state_depends: Vec::new(),
             initial_depends: Vec::new(),
         }
@@ -458,6 +461,13 @@ impl Decl<'_> {
         self
     }
 
+    /// Outputs: the inputs element `i` depends on, where the elements of a run differ (each
+    /// element's exact dependencies, e.g. `J[4..6, j]` only on `q[1..j-1]`).
+    pub fn depends_each(mut self, f: impl Fn(usize) -> Vec<Group>) -> Self {
+        self.depends_each = Some((0..self.names.len()).map(f).collect());
+        self
+    }
+
     /// Outputs: dependencies on continuous states (Model Exchange's knowns besides the inputs;
     /// runs declared as states with [`Builder::continuous_state`]). Listed in `<Outputs>` but
     /// not in `<InitialUnknowns>` (there the states are unknowns themselves).
@@ -497,6 +507,20 @@ impl Decl<'_> {
             self.names[0]
         );
         for (i, name) in self.names.into_iter().enumerate() {
+            let (depends, initial_depends) = match &self.depends_each {
+                None => (depends.clone(), initial_depends.clone()),
+                Some(each) => {
+                    let mut d = flatten(&each[i]);
+                    d.extend(depends.iter().copied());
+                    d.sort_unstable();
+                    d.dedup();
+                    let mut init = initial_depends.clone();
+                    init.extend(d.iter().copied());
+                    init.sort_unstable();
+                    init.dedup();
+                    (d, init)
+                }
+            };
             b.vars.push(VarDecl {
                 name,
                 vr: first + i as u32,
@@ -512,8 +536,8 @@ impl Decl<'_> {
                 min: self.min,
                 max: self.max,
                 description: self.description.clone(),
-                depends: depends.clone(),
-                initial_depends: initial_depends.clone(),
+                depends,
+                initial_depends,
             });
         }
         Group {

@@ -56,6 +56,75 @@ pub fn twist_wrt_q(h: &[Matrix6<f64>; 6], qd: &Vector6<f64>) -> Matrix6<f64> {
     d
 }
 
+/// `d(Jdot qd)/dqd` (with `Jdot qd = sum_k qd_k (dJ/dq_k) qd`, the bias acceleration of
+/// [`super::jacobian::jdot_qd_at`]): column j is `(dJ/dq_j) qd + Jdot e_j`.
+pub fn bias_wrt_qd(h: &[Matrix6<f64>; 6], qd: &Vector6<f64>) -> Matrix6<f64> {
+    let mut jdot = Matrix6::zeros();
+    for (k, hk) in h.iter().enumerate() {
+        jdot += hk * qd[k];
+    }
+    let mut d = jdot;
+    for (j, hj) in h.iter().enumerate() {
+        let c = d.column(j) + hj * qd;
+        d.set_column(j, &c);
+    }
+    d
+}
+
+/// `d(Jdot qd)/dq`: column m is `sum_{k,i} qd_k qd_i d(dJ_i/dq_k)/dq_m`, the third-order
+/// kinematics of the columns of [`jacobian_hessian`], differentiated with the same rules
+/// (`d z_a/dq_m = z_m x z_a` for m < a; `d(p - o_a)/dq_m = z_m x (p - o_a)` for m < a,
+/// `z_m x (p - o_m)` otherwise).
+pub fn bias_wrt_q(chain: &ChainFrames, p: &Vector3<f64>, qd: &Vector6<f64>) -> Matrix6<f64> {
+    let z: [Vector3<f64>; 6] = std::array::from_fn(|i| chain.axis(i));
+    let o: [Vector3<f64>; 6] = std::array::from_fn(|i| chain.axis_point(i));
+    let r: [Vector3<f64>; 6] = std::array::from_fn(|i| p - o[i]);
+    // d z_a / dq_m and d r_a / dq_m.
+    let dz = |a: usize, m: usize| {
+        if m < a {
+            z[m].cross(&z[a])
+        } else {
+            Vector3::zeros()
+        }
+    };
+    let dr = |a: usize, m: usize| {
+        if m < a {
+            z[m].cross(&r[a])
+        } else {
+            z[m].cross(&r[m])
+        }
+    };
+    let mut d = Matrix6::zeros();
+    for m in 0..6 {
+        let (mut lin, mut ang) = (Vector3::zeros(), Vector3::zeros());
+        for k in 0..6 {
+            for i in 0..6 {
+                let w = qd[k] * qd[i];
+                if w == 0.0 {
+                    continue;
+                }
+                if k < i {
+                    // lin = z_k x (z_i x r_i), ang = z_k x z_i
+                    let zi_ri = z[i].cross(&r[i]);
+                    lin += (dz(k, m).cross(&zi_ri)
+                        + z[k].cross(&(dz(i, m).cross(&r[i]) + z[i].cross(&dr(i, m)))))
+                        * w;
+                    ang += (dz(k, m).cross(&z[i]) + z[k].cross(&dz(i, m))) * w;
+                } else {
+                    // lin = z_i x (z_k x r_k), ang = 0
+                    let zk_rk = z[k].cross(&r[k]);
+                    lin += (dz(i, m).cross(&zk_rk)
+                        + z[i].cross(&(dz(k, m).cross(&r[k]) + z[k].cross(&dr(k, m)))))
+                        * w;
+                }
+            }
+        }
+        d.fixed_view_mut::<3, 1>(0, m).copy_from(&lin);
+        d.fixed_view_mut::<3, 1>(3, m).copy_from(&ang);
+    }
+    d
+}
+
 /// Derivatives of the singularity factors and of `det J`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SingularityDerivatives {
@@ -102,7 +171,7 @@ pub fn singularity_derivatives(dh: &DhTable, chain: &ChainFrames) -> Singularity
 mod tests {
     use super::*;
     use crate::robot::fk::Frame;
-    use crate::robot::jacobian::{jacobian, Singularity, TcpKinematics};
+    use crate::robot::jacobian::{jacobian, jdot_qd_at, Singularity, TcpKinematics};
     use crate::robot::params::DhTable;
 
     fn q_at(seed: u64) -> Vector6<f64> {
@@ -150,6 +219,50 @@ mod tests {
                     (fd - sd.det[j]).abs() < 1e-8,
                     "d det/dq{j}: {fd} vs {}",
                     sd.det[j]
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn bias_acceleration_derivatives_match_central_differences() {
+        let dh = DhTable::ur10e();
+        let tool = Frame::from_pose(Vector3::new(0.02, 0.01, 0.1), Vector3::new(-0.2, 0.1, 0.4));
+        for seed in 0..20 {
+            let q = q_at(seed);
+            let qd = q_at(seed + 100) * 0.5;
+            let k = TcpKinematics::new(&dh, &q, &tool);
+            let h = jacobian_hessian(&k.chain, &k.tcp.pos);
+            let mut jdot = Matrix6::zeros();
+            for (j, hj) in h.iter().enumerate() {
+                jdot += hj * qd[j];
+            }
+            assert!(
+                (jdot * qd - k.jdot_qd(&qd)).amax() < 1e-12,
+                "Jdot qd from the Hessian"
+            );
+            let (cq, cqd) = (bias_wrt_q(&k.chain, &k.tcp.pos, &qd), bias_wrt_qd(&h, &qd));
+            let c = |q: &Vector6<f64>, qd: &Vector6<f64>| {
+                let k = TcpKinematics::new(&dh, q, &tool);
+                jdot_qd_at(&k.chain, &k.tcp.pos, qd)
+            };
+            let eps = 1e-6;
+            for j in 0..6 {
+                let (mut p, mut m) = (q, q);
+                p[j] += eps;
+                m[j] -= eps;
+                let fd = (c(&p, &qd) - c(&m, &qd)) / (2.0 * eps);
+                assert!(
+                    (fd - cq.column(j)).amax() < 1e-7,
+                    "d(Jdot qd)/dq{j} at {seed}"
+                );
+                let (mut p, mut m) = (qd, qd);
+                p[j] += eps;
+                m[j] -= eps;
+                let fd = (c(&q, &p) - c(&q, &m)) / (2.0 * eps);
+                assert!(
+                    (fd - cqd.column(j)).amax() < 1e-7,
+                    "d(Jdot qd)/dqd{j} at {seed}"
                 );
             }
         }

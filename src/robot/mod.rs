@@ -8,6 +8,7 @@ pub mod dynamics;
 pub mod family;
 pub mod fk;
 pub mod ik;
+pub mod ik_derivatives;
 pub mod jacobian;
 pub mod jacobian_derivatives;
 pub mod math;

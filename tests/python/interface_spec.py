@@ -193,13 +193,28 @@ SPECS = {
 # Dependencies promised by the contract (the ModelStructure's <Outputs>): output -> the knowns
 # it depends on, the inputs (direct feedthrough) and, for Model Exchange, the continuous states
 _POSE = ["x", "y", "z", "quat.w", "quat.x", "quat.y", "quat.z"]
+_NO_Z = [p for p in _POSE if p != "z"]
+
+
+def _NOT_3(name):
+    return [v for v in vec(name) if v != f"{name}[3]"]
+
+
 FEEDTHROUGH = {
-    "UR10e_FK": {"x": vec("q"), "R[1,1]": vec("q"), "quat.w": vec("q"), "roll": vec("q"),
-                 "rx": vec("q"), "J[1,1]": vec("q"), "detJ": vec("q"),
-                 "v[1]": vec("q") + vec("qd")},
-    "UR10e_IK": {"q[1]": _POSE, "reachable": _POSE, "solutions": _POSE, "valid[1]": _POSE,
-                 "q_all[1,1]": _POSE, "position_error": _POSE,
-                 "qd[1]": _POSE + vec("v"), "qdd[1]": _POSE + vec("v") + vec("a")},
+    # (exact, element by element: joint 1 turns about the vertical, so no z component depends
+    # on it; detJ = a2 a3 sin q3 sin q5 shoulder; docs/derivatives.md)
+    "UR10e_FK": {"x": vec("q"), "z": vec("q")[1:], "R[1,1]": vec("q"), "R[3,1]": vec("q")[1:],
+                 "quat.w": vec("q"), "roll": vec("q")[1:], "yaw": vec("q"),
+                 "rx": vec("q"), "J[1,1]": vec("q"), "J[3,1]": [], "J[4,2]": ["q[1]"],
+                 "J[6,6]": vec("q")[1:5], "detJ": vec("q")[1:5],
+                 "v[1]": vec("q") + vec("qd"),
+                 "v[6]": vec("q")[1:5] + ["qd[1]", "qd[5]", "qd[6]"]},
+    # (joints 1, 5, 6 do not depend on the target's height, nor their rates on v[3], a[3])
+    "UR10e_IK": {"q[1]": _NO_Z, "q[2]": _POSE, "reachable": _POSE, "solutions": _POSE,
+                 "valid[1]": _POSE, "q_all[1,1]": _NO_Z, "q_all[1,2]": _POSE,
+                 "position_error": _POSE,
+                 "qd[2]": _POSE + vec("v"), "qdd[2]": _POSE + vec("v") + vec("a"),
+                 "qd[1]": _NO_Z + _NOT_3("v"), "qdd[6]": _NO_Z + _NOT_3("v") + _NOT_3("a")},
     "UR10e_Dynamics": {"q[1]": [], "qd[1]": [], "energy": vec("q") + vec("qd"),
                        "qdd[1]": vec("q") + vec("qd") + vec("tau") + vec("tau_ext")},
     "UR10e_InverseDynamics": {"tau[1]": vec("q") + vec("qd") + vec("qdd"), "M[1,1]": vec("q"),
