@@ -45,45 +45,98 @@ impl DynTerms {
 /// although it executes more instructions (RK4 substep 21137 -> 22877).
 #[inline]
 fn solve_ldlt(m: &Matrix6<f64>, b: &Vector6<f64>) -> Option<Vector6<f64>> {
-    // In place: L below the diagonal, D on it.
-    let mut l = *m;
-    let mut inv_d = [0.0; 6];
-    for j in 0..6 {
-        // ld[k] = L_jk D_k.
-        let mut ld = [0.0; 6];
-        for k in 0..j {
-            ld[k] = l[(j, k)] * l[(k, k)];
-            l[(j, j)] -= l[(j, k)] * ld[k];
-        }
-        let pivot = l[(j, j)];
-        if pivot.is_nan() || pivot <= 0.0 {
-            return None;
-        }
-        inv_d[j] = 1.0 / pivot;
-        for i in j + 1..6 {
-            let mut s = l[(i, j)];
+    Ldlt::new(m).map(|f| f.solve(b))
+}
+
+/// The factors `M = L D L^T` of a symmetric positive definite 6x6 matrix: `L` unit lower
+/// triangular (below the diagonal of `l`), the reciprocals of `D`'s pivots in `inv_d`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Ldlt {
+    l: Matrix6<f64>,
+    inv_d: [f64; 6],
+}
+
+impl Ldlt {
+    /// `None` unless every pivot is positive.
+    #[inline]
+    pub fn new(m: &Matrix6<f64>) -> Option<Self> {
+        // In place: L below the diagonal, D on it.
+        let mut l = *m;
+        let mut inv_d = [0.0; 6];
+        for j in 0..6 {
+            // ld[k] = L_jk D_k.
+            let mut ld = [0.0; 6];
             for k in 0..j {
-                s -= l[(i, k)] * ld[k];
+                ld[k] = l[(j, k)] * l[(k, k)];
+                l[(j, j)] -= l[(j, k)] * ld[k];
             }
-            l[(i, j)] = s * inv_d[j];
+            let pivot = l[(j, j)];
+            if pivot.is_nan() || pivot <= 0.0 {
+                return None;
+            }
+            inv_d[j] = 1.0 / pivot;
+            for i in j + 1..6 {
+                let mut s = l[(i, j)];
+                for k in 0..j {
+                    s -= l[(i, k)] * ld[k];
+                }
+                l[(i, j)] = s * inv_d[j];
+            }
         }
+        Some(Ldlt { l, inv_d })
     }
-    // L y = b, then D z = y, then L^T x = z.
-    let mut x = *b;
-    for i in 0..6 {
-        for k in 0..i {
-            x[i] -= l[(i, k)] * x[k];
+
+    /// `x` with `M x = b`.
+    #[inline]
+    pub fn solve(&self, b: &Vector6<f64>) -> Vector6<f64> {
+        let l = &self.l;
+        // L y = b, then D z = y, then L^T x = z.
+        let mut x = *b;
+        for i in 0..6 {
+            for k in 0..i {
+                x[i] -= l[(i, k)] * x[k];
+            }
         }
-    }
-    for i in 0..6 {
-        x[i] *= inv_d[i];
-    }
-    for i in (0..6).rev() {
-        for k in i + 1..6 {
-            x[i] -= l[(k, i)] * x[k];
+        for i in 0..6 {
+            x[i] *= self.inv_d[i];
         }
+        for i in (0..6).rev() {
+            for k in i + 1..6 {
+                x[i] -= l[(k, i)] * x[k];
+            }
+        }
+        x
     }
-    Some(x)
+
+    /// `M^-1 = L^-T D^-1 L^-1`, exactly symmetric (the lower triangle computed, mirrored).
+    #[inline]
+    pub fn inverse(&self) -> Matrix6<f64> {
+        let l = &self.l;
+        // Columns of L^-1 (unit lower triangular), by forward substitution.
+        let mut li = Matrix6::identity();
+        for c in 0..6 {
+            for i in c + 1..6 {
+                let mut s = -l[(i, c)];
+                for k in c + 1..i {
+                    s -= l[(i, k)] * li[(k, c)];
+                }
+                li[(i, c)] = s;
+            }
+        }
+        // (M^-1)_ij = sum_{k >= max(i, j)} L^-1_ki D^-1_k L^-1_kj.
+        let mut inv = Matrix6::zeros();
+        for i in 0..6 {
+            for j in 0..=i {
+                let mut s = 0.0;
+                for k in i..6 {
+                    s += li[(k, i)] * self.inv_d[k] * li[(k, j)];
+                }
+                inv[(i, j)] = s;
+                inv[(j, i)] = s;
+            }
+        }
+        inv
+    }
 }
 
 /// `qdd` for joint torques `tau` (motor plus external).

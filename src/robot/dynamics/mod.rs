@@ -21,8 +21,10 @@ pub mod crba;
 pub mod dopri5;
 pub mod energy;
 pub mod forward;
+pub mod forward_derivatives;
 pub mod integrator;
 pub mod rnea;
+pub mod rnea_derivatives;
 
 use super::fk::{ChainFrames, JointTrig};
 use super::params::{DhTable, Friction, LinkInertial, Payload, Robot};

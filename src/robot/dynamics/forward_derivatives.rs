@@ -1,0 +1,157 @@
+//! Analytic derivatives of forward dynamics `qdd = M^-1 (tau - C qd - g - friction(qd))` (the
+//! problem of Pinocchio's `computeABADerivatives`): differentiating `ID(q, qd, qdd) = tau` at
+//! the solution,
+//!
+//! - `d qdd / d q = -M^-1 d ID / d q` (at the solution's `qdd`),
+//! - `d qdd / d qd = -M^-1 d ID / d qd` (friction's slope included),
+//! - `d qdd / d tau = M^-1`.
+//!
+//! One pass: the base-frame kinematics of [`rnea_derivatives`](super::rnea_derivatives) give
+//! `M` (from the composite inertias) and the bias (the forward pass at `qdd = 0`); `M = L D L^T`
+//! gives `qdd` and `M^-1`; a second forward pass at `qdd` gives the inverse-dynamics
+//! derivatives, and two 6x6 products finish.
+
+use super::forward::Ldlt;
+use super::rnea_derivatives::{
+    body_forces, friction_derivative, joint_torques, rnea_derivatives_kin, Kinematics,
+};
+use super::DynModel;
+use nalgebra::{Matrix6, Vector6};
+
+/// Forward dynamics and its derivatives at one state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ForwardDerivatives {
+    /// `qdd` at the state.
+    pub qdd: Vector6<f64>,
+    /// `d qdd / d q`.
+    pub dqdd_dq: Matrix6<f64>,
+    /// `d qdd / d qd`.
+    pub dqdd_dqd: Matrix6<f64>,
+    /// `d qdd / d tau = M^-1`, exactly symmetric.
+    pub minv: Matrix6<f64>,
+    /// `M` (with the armature).
+    pub mass: Matrix6<f64>,
+}
+
+/// The derivatives of [`forward_dynamics`](super::forward::forward_dynamics) with respect to
+/// `q`, `qd` and the joint torques `tau` (motor plus external), friction and armature included;
+/// `None` when `M` is not positive definite (a corrupted state).
+pub fn forward_dynamics_derivatives(
+    model: &DynModel,
+    q: &Vector6<f64>,
+    qd: &Vector6<f64>,
+    tau: &Vector6<f64>,
+) -> Option<ForwardDerivatives> {
+    let b = model.bodies(q);
+    let k = Kinematics::new(&b, qd);
+    let mass = k.mass_matrix(&model.armature);
+    let (_, f0) = body_forces(&k, &b, &model.gravity, &Vector6::zeros());
+    let bias = joint_torques(&k, &f0) + model.friction.torque(qd);
+    let ldlt = Ldlt::new(&mass)?;
+    let qdd = ldlt.solve(&(tau - bias));
+    let minv = ldlt.inverse();
+    let (w, f) = body_forces(&k, &b, &model.gravity, &qdd);
+    let mut d = rnea_derivatives_kin(model, &k, &w, &f, &qdd);
+    let df = friction_derivative(&model.friction, qd);
+    for j in 0..6 {
+        d.dtau_dqd[(j, j)] += df[j];
+    }
+    Some(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+        mass,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::robot::dynamics::crba::mass_matrix;
+    use crate::robot::dynamics::forward::forward_dynamics;
+    use crate::robot::dynamics::rnea::inverse_dynamics;
+    use crate::robot::dynamics::test_support::{loaded_model, random_vec};
+    use crate::robot::params::{InertiaModel, Robot};
+    use crate::robot::testutil::{random_q, Rng};
+
+    fn central(
+        f: impl Fn(&Vector6<f64>) -> Vector6<f64>,
+        x: &Vector6<f64>,
+        h: f64,
+    ) -> Matrix6<f64> {
+        let mut d = Matrix6::zeros();
+        for k in 0..6 {
+            let (mut xp, mut xm) = (*x, *x);
+            xp[k] += h;
+            xm[k] -= h;
+            d.set_column(k, &((f(&xp) - f(&xm)) / (2.0 * h)));
+        }
+        d
+    }
+
+    fn rel(a: &Matrix6<f64>, b: &Matrix6<f64>) -> f64 {
+        (a - b).abs().max() / b.abs().max().max(1e-3)
+    }
+
+    fn variants() -> Vec<DynModel> {
+        let full = loaded_model(InertiaModel::Published);
+        let bare = DynModel::new(
+            Robot::ur10e(),
+            Default::default(),
+            full.gravity,
+            Default::default(),
+        );
+        let mut friction_only = bare;
+        friction_only.friction = full.friction;
+        vec![
+            bare,
+            friction_only,
+            bare.with_armature(full.armature),
+            full,
+            loaded_model(InertiaModel::Cylinder),
+        ]
+    }
+
+    #[test]
+    fn forward_dynamics_derivatives_match_central_differences() {
+        let mut rng = Rng::new(194);
+        for m in variants() {
+            let (mut wq, mut wv, mut wt): (f64, f64, f64) = (0.0, 0.0, 0.0);
+            for _ in 0..200 {
+                let q = random_q(&mut rng);
+                let qd = random_vec(&mut rng, 2.0);
+                let tau = inverse_dynamics(&m, &q, &qd, &random_vec(&mut rng, 5.0));
+                let d = forward_dynamics_derivatives(&m, &q, &qd, &tau).unwrap();
+                let fd = |q: &Vector6<f64>, qd: &Vector6<f64>, t: &Vector6<f64>| {
+                    forward_dynamics(&m, q, qd, t).unwrap()
+                };
+                assert!((d.qdd - fd(&q, &qd, &tau)).abs().max() < 1e-8);
+                let h = 1e-6;
+                wq = wq.max(rel(&d.dqdd_dq, &central(|x| fd(x, &qd, &tau), &q, h)));
+                wv = wv.max(rel(&d.dqdd_dqd, &central(|x| fd(&q, x, &tau), &qd, h)));
+                wt = wt.max(rel(&d.minv, &central(|x| fd(&q, &qd, x), &tau, 1e-3)));
+            }
+            assert!(wq < 1e-6 && wv < 1e-6 && wt < 1e-6, "{wq} {wv} {wt}");
+        }
+    }
+
+    /// `M^-1` is the inverse of the CRBA's `M` and symmetric.
+    #[test]
+    fn minv_inverts_the_mass_matrix() {
+        let mut rng = Rng::new(195);
+        for m in variants() {
+            for _ in 0..200 {
+                let q = random_q(&mut rng);
+                let qd = random_vec(&mut rng, 2.0);
+                let tau = random_vec(&mut rng, 50.0);
+                let d = forward_dynamics_derivatives(&m, &q, &qd, &tau).unwrap();
+                assert_eq!(d.minv, d.minv.transpose());
+                let err = (d.minv * mass_matrix(&m, &q) - Matrix6::identity())
+                    .abs()
+                    .max();
+                assert!(err < 1e-10, "{err}");
+            }
+        }
+    }
+}
