@@ -42,6 +42,26 @@ pub fn total(model: &DynModel, q: &Vector6<f64>, qd: &Vector6<f64>) -> f64 {
     kinetic_of(model, &b, qd) + potential_of(model, &b)
 }
 
+/// The gradients of the total energy, `(d E / d q, d E / d qd)`: `d E / d qd = M qd` (the
+/// momentum, armature included) and `d E / d q = d T / d q + g(q)` with
+/// `d T / d q_k = u_k . H^c_k` (a change of `q_k` turns the bodies `j >= k` about `s_k`, which
+/// leaves their kinetic energy alone except through `d v_j = u_k`, `u_k = v_{k-1} x s_k`, and
+/// `H^c_k` is their momentum).
+pub fn total_derivatives(
+    model: &DynModel,
+    q: &Vector6<f64>,
+    qd: &Vector6<f64>,
+) -> (Vector6<f64>, Vector6<f64>) {
+    use super::rnea::gravity_bodies;
+    use super::rnea_derivatives::Kinematics;
+    let b = model.bodies(q);
+    let k = Kinematics::new(&b, qd);
+    let dq =
+        Vector6::from_fn(|j, _| k.u[j].dot(&k.momentum[j])) + gravity_bodies(&b, &model.gravity);
+    let dqd = k.mass_matrix(&model.armature) * qd;
+    (dq, dqd)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -60,6 +80,37 @@ mod tests {
             let t = kinetic(&model, &q, &qd);
             let t2 = 0.5 * (qd.transpose() * mass_matrix(&model, &q) * qd)[0];
             assert!((t - t2).abs() < 1e-12 * (1.0 + t));
+        }
+    }
+
+    #[test]
+    fn total_derivatives_match_central_differences() {
+        let m = loaded_model(InertiaModel::Published);
+        let mut rng = Rng::new(197);
+        for _ in 0..200 {
+            let q = random_q(&mut rng);
+            let qd = random_vec(&mut rng, 2.0);
+            let (dq, dqd) = total_derivatives(&m, &q, &qd);
+            let h = 1e-6;
+            for k in 0..6 {
+                let (mut qp, mut qm, mut vp, mut vm) = (q, q, qd, qd);
+                qp[k] += h;
+                qm[k] -= h;
+                vp[k] += h;
+                vm[k] -= h;
+                let fq = (total(&m, &qp, &qd) - total(&m, &qm, &qd)) / (2.0 * h);
+                let fv = (total(&m, &q, &vp) - total(&m, &q, &vm)) / (2.0 * h);
+                assert!(
+                    (dq[k] - fq).abs() < 1e-7 * (1.0 + fq.abs()),
+                    "q{k}: {} {fq}",
+                    dq[k]
+                );
+                assert!(
+                    (dqd[k] - fv).abs() < 1e-7 * (1.0 + fv.abs()),
+                    "qd{k}: {} {fv}",
+                    dqd[k]
+                );
+            }
         }
     }
 }

@@ -241,6 +241,43 @@ pub fn rnea_derivatives(
     rnea_derivatives_kin(model, &k, &w, &f, qdd)
 }
 
+/// `d (C qd) / d q` and `d (C qd) / d qd` of the Coriolis and centrifugal torques
+/// [`coriolis_torque`](super::rnea::coriolis_torque) (inverse dynamics without gravity at
+/// `qdd = 0`).
+pub fn coriolis_torque_derivatives(
+    model: &DynModel,
+    q: &Vector6<f64>,
+    qd: &Vector6<f64>,
+) -> (Matrix6<f64>, Matrix6<f64>) {
+    let b = model.bodies(q);
+    let k = Kinematics::new(&b, qd);
+    let zero = Vector6::zeros();
+    let (w, f) = body_forces(&k, &b, &Vector3::zeros(), &zero);
+    let d = rnea_derivatives_kin(model, &k, &w, &f, &zero);
+    (d.dtau_dq, d.dtau_dqd)
+}
+
+/// `d M / d q_k` for each joint k: `out[k][(i, j)] = d M_ij / d q_k`. Column j of `M` is the
+/// torque `M e_j` of inverse dynamics at rest without gravity for `qdd = e_j`, so its `q`
+/// derivative is that pass's `d tau / d q`: six passes on one set of kinematics.
+pub fn mass_matrix_derivatives(model: &DynModel, q: &Vector6<f64>) -> [Matrix6<f64>; 6] {
+    let b = model.bodies(q);
+    let zero = Vector6::zeros();
+    let k = Kinematics::new(&b, &zero);
+    let mut out = [Matrix6::zeros(); 6];
+    for j in 0..6 {
+        let e = Vector6::from_fn(|r, _| if r == j { 1.0 } else { 0.0 });
+        let (w, f) = body_forces(&k, &b, &Vector3::zeros(), &e);
+        let d = rnea_derivatives_kin(model, &k, &w, &f, &e);
+        for (kq, dm) in out.iter_mut().enumerate() {
+            for i in 0..6 {
+                dm[(i, j)] = d.dtau_dq[(i, kq)];
+            }
+        }
+    }
+    out
+}
+
 /// `d friction / d qd` (diagonal): `viscous + coulomb (1 - tanh^2(qd / eps)) / eps`.
 #[inline]
 pub fn friction_derivative(friction: &Friction, qd: &Vector6<f64>) -> Vector6<f64> {
@@ -397,6 +434,32 @@ mod tests {
                 // d g / d q is the Hessian of the potential energy: symmetric.
                 let dg = gravity_derivative(&m, &q);
                 assert!((dg - dg.transpose()).abs().max() < 1e-11);
+            }
+        }
+    }
+
+    #[test]
+    fn mass_matrix_and_coriolis_derivatives_match_central_differences() {
+        use crate::robot::dynamics::rnea::coriolis_torque;
+        let mut rng = Rng::new(196);
+        for m in variants() {
+            for _ in 0..100 {
+                let q = random_q(&mut rng);
+                let qd = random_vec(&mut rng, 2.0);
+                let dm = mass_matrix_derivatives(&m, &q);
+                let h = 1e-6;
+                for (k, dmk) in dm.iter().enumerate() {
+                    let (mut qp, mut qm) = (q, q);
+                    qp[k] += h;
+                    qm[k] -= h;
+                    let fd = (mass_matrix(&m, &qp) - mass_matrix(&m, &qm)) / (2.0 * h);
+                    assert!(rel(dmk, &fd) < 1e-7, "dM/dq{k}");
+                }
+                // The first joint turns the whole arm about the vertical: M does not change.
+                assert!(dm[0].abs().max() < 1e-12);
+                let (cq, cv) = coriolis_torque_derivatives(&m, &q, &qd);
+                assert!(rel(&cq, &central(|x| coriolis_torque(&m, x, &qd), &q, h)) < 1e-7);
+                assert!(rel(&cv, &central(|x| coriolis_torque(&m, &q, x), &qd, h)) < 1e-7);
             }
         }
     }
