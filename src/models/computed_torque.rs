@@ -2,9 +2,10 @@
 
 use super::arm::{text, Arm, Ur10e};
 use super::common::{home, DynParams, J6};
+use super::jacobian::Jacobian;
 use super::variables::{Builder, Group, ModelInfo, Values};
 use super::{Log, Model};
-use crate::robot::controller::{computed_torque, Desired, Gains};
+use crate::robot::controller::{computed_torque, computed_torque_derivatives, Desired, Gains};
 use crate::robot::dynamics::DynModel;
 use std::marker::PhantomData;
 
@@ -19,6 +20,23 @@ pub struct Layout {
     tau_max: Group,
     params: DynParams,
     tau: Group,
+}
+
+impl Layout {
+    fn read(&self, v: &Values) -> (Gains, Desired) {
+        (
+            Gains {
+                kp: v.vector::<6>(self.kp),
+                kv: v.vector::<6>(self.kv),
+                tau_max: v.vector::<6>(self.tau_max),
+            },
+            Desired {
+                q: v.vector::<6>(self.q_d),
+                qd: v.vector::<6>(self.qd_d),
+                qdd: v.vector::<6>(self.qdd_d),
+            },
+        )
+    }
 }
 
 fn declared<A: Arm>() -> &'static (ModelInfo, Layout) {
@@ -52,6 +70,7 @@ fn declared<A: Arm>() -> &'static (ModelInfo, Layout) {
             .depends(&[q_d, qd_d, qdd_d, q, qd])
             .init_depends(&init)
             .add();
+        b.exact_jacobian();
         let info = b.finish(text::<A>(DOC), text::<A>(EXAMPLE));
         (info, Layout { q_d, qd_d, qdd_d, q, qd, kp, kv, tau_max, params, tau })
     })
@@ -64,7 +83,14 @@ tau = M(q) (qdd_d + Kv e_dot + Kp e) + C(q, qd) qd + g(q) + friction(qd),  clipp
 model the controller believes is set by <code>gravity</code>, <code>payload.*</code>,
 <code>friction.*</code> and <code>inertia_model</code> (1 = the cylinder approximation: the document's
 model-mismatch case against a plant on the published inertias). Entering and leaving saturation is
-reported under logEvents.</p>"#;
+reported under logEvents.</p>
+<p>Directional derivatives are exact (analytic, to round-off): <code>d tau/d qdd_d = M</code>,
+<code>d tau/d qd_d = M Kv</code>, <code>d tau/d q_d = M Kp</code>, <code>d tau/d q = d ID/d q - M Kp</code>,
+<code>d tau/d qd = d ID/d qd - M Kv</code> (<code>ID</code> the inverse dynamics at the reference
+acceleration, friction's slope included). A saturated joint's torque is constant: where the
+unclipped torque is strictly beyond <code>tau_max</code> its row is zero; at exactly
+<code>+-tau_max</code> the row is the unclipped one (the one-sided derivative from inside the
+limits).</p>"#;
 
 const EXAMPLE: &str = r#"from fmpy import simulate_fmu
 res = simulate_fmu('UR10e_ComputedTorque.fmu', stop_time=0.01, step_size=0.001,
@@ -100,16 +126,7 @@ impl<A: Arm> Model for ComputedTorque<A> {
 
     fn evaluate(&mut self, v: &mut Values, log: &mut dyn Log) {
         let l = &declared::<A>().1;
-        let gains = Gains {
-            kp: v.vector::<6>(l.kp),
-            kv: v.vector::<6>(l.kv),
-            tau_max: v.vector::<6>(l.tau_max),
-        };
-        let desired = Desired {
-            q: v.vector::<6>(l.q_d),
-            qd: v.vector::<6>(l.qd_d),
-            qdd: v.vector::<6>(l.qdd_d),
-        };
+        let (gains, desired) = l.read(v);
         let (tau, saturated) = computed_torque(
             &self.model,
             &gains,
@@ -135,6 +152,25 @@ impl<A: Arm> Model for ComputedTorque<A> {
 
     fn tunable_changed(&mut self, v: &Values) {
         self.model.set_payload(declared::<A>().1.params.payload(v));
+    }
+
+    /// `tau` with respect to every input (see the documentation for saturated joints).
+    fn jacobian(&mut self, v: &Values, jac: &mut Jacobian) -> Result<(), String> {
+        let l = &declared::<A>().1;
+        let (gains, desired) = l.read(v);
+        let d = computed_torque_derivatives(
+            &self.model,
+            &gains,
+            &desired,
+            &v.vector::<6>(l.q),
+            &v.vector::<6>(l.qd),
+        );
+        jac.block(l.tau, l.q_d, &d.d_q_d);
+        jac.block(l.tau, l.qd_d, &d.d_qd_d);
+        jac.block(l.tau, l.qdd_d, &d.d_qdd_d);
+        jac.block(l.tau, l.q, &d.d_q);
+        jac.block(l.tau, l.qd, &d.d_qd);
+        Ok(())
     }
 
     fn save(&self, out: &mut Vec<f64>) {

@@ -2,6 +2,7 @@
 //! fixed-step integration).
 
 use super::arm::{text, Arm, Ur10e};
+use super::jacobian::Jacobian;
 use super::plant::{Plant, PlantInputs, PlantOutputs, PLANT_DOC};
 use super::variables::{Builder, ModelInfo, Values};
 use super::{Log, Model};
@@ -20,6 +21,7 @@ fn declared<A: Arm>() -> &'static (ModelInfo, Layout) {
         let inputs = PlantInputs::declare(&mut b, robot);
         let outputs = PlantOutputs::declare(&mut b, &inputs);
         b.default_tolerance(1e-8);
+        b.exact_jacobian();
         let info = b.finish(text::<A>(PLANT_DOC), text::<A>(EXAMPLE));
         (info, Layout { inputs, outputs })
     })
@@ -56,6 +58,11 @@ impl<A: Arm> Model for Dynamics<A> {
     fn do_step(&mut self, v: &mut Values, _: f64, h: f64, _: &mut dyn Log) -> Result<(), String> {
         let l = &declared::<A>().1;
         self.0.step(&l.inputs, &l.outputs, v, h)
+    }
+
+    fn jacobian(&mut self, v: &Values, jac: &mut Jacobian) -> Result<(), String> {
+        let l = &declared::<A>().1;
+        self.0.jacobian(&l.inputs, &l.outputs, v, jac)
     }
 
     fn states(&self, x: &mut [f64]) {

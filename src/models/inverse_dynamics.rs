@@ -2,13 +2,18 @@
 
 use super::arm::{text, Arm, Ur10e};
 use super::common::{home, DynParams, J6};
+use super::jacobian::Jacobian;
 use super::variables::{Builder, Group, ModelInfo, Shape, Values};
 use super::{Log, Model};
 use crate::robot::dynamics::crba::mass_matrix_frames;
 use crate::robot::dynamics::rnea::{gravity_torque, rnea_frames};
+use crate::robot::dynamics::rnea_derivatives::{
+    coriolis_torque_derivatives, gravity_derivative, inverse_dynamics_derivatives,
+    mass_matrix_derivatives,
+};
 use crate::robot::dynamics::DynModel;
 use crate::robot::dynamics::JointFrames;
-use nalgebra::{Vector3, Vector6};
+use nalgebra::{SMatrix, Vector3, Vector6};
 use std::marker::PhantomData;
 
 pub struct Layout {
@@ -32,6 +37,10 @@ fn declared<A: Arm>() -> &'static (ModelInfo, Layout) {
         let qdd = b.input("qdd", J6).unit("rad/s2").start(0.0).desc("Joint accelerations").add();
         let p = DynParams::declare(&mut b, robot);
         let inertial = p.inertial();
+        // M and C qd do not depend on q[1]: the first joint turns the whole arm about the
+        // vertical base axis, and neither depends on gravity (tau and g do, through a tilted
+        // gravity).
+        let q_wrist = tail(q);
         let tau = b
             .output("tau", J6)
             .unit("N.m")
@@ -43,14 +52,14 @@ fn declared<A: Arm>() -> &'static (ModelInfo, Layout) {
             .output("M", Shape::Matrix(6, 6))
             .unit("kg.m2")
             .desc("Joint-space inertia matrix M(q), symmetric positive definite")
-            .depends(&[q])
+            .depends(&[q_wrist])
             .init_depends(&inertial)
             .add();
         let coriolis = b
             .output("c", J6)
             .unit("N.m")
             .desc("Coriolis and centrifugal torques C(q, qd) qd")
-            .depends(&[q, qd])
+            .depends(&[q_wrist, qd])
             .init_depends(&inertial)
             .add();
         let gravity = b
@@ -60,9 +69,18 @@ fn declared<A: Arm>() -> &'static (ModelInfo, Layout) {
             .depends(&[q])
             .init_depends(&[p.gravity, p.payload_mass, p.payload_com])
             .add();
+        b.exact_jacobian();
         let info = b.finish(text::<A>(DOC), text::<A>(EXAMPLE));
         (info, Layout { q, qd, qdd, params: p, tau, mass, coriolis, gravity })
     })
+}
+
+/// `q[2..6]`, the joint angles after the first.
+fn tail(q: Group) -> Group {
+    Group {
+        first: q.first + 1,
+        len: q.len - 1,
+    }
 }
 
 const DOC: &str = r#"<p>Inverse dynamics of the UR10e with the published link masses, centres of mass and
@@ -78,7 +96,14 @@ Both default to 0; <code>cargo run --release --bin calibrate</code> fits them to
 real arm.</p>
 <p><code>tau</code> comes from one recursive Newton-Euler pass; <code>M</code> from the
 composite-rigid-body algorithm; <code>c = C qd</code> and <code>g</code> from Newton-Euler with
-gravity, respectively velocity, switched off. All outputs follow the inputs without a step.</p>"#;
+gravity, respectively velocity, switched off. All outputs follow the inputs without a step.</p>
+<p>Directional derivatives are exact (analytic, to round-off) for every pair the ModelStructure
+lists: <code>d tau/d q</code>, <code>d tau/d qd</code> (friction's slope
+<code>viscous + coulomb (1 - tanh^2(qd/epsilon))/epsilon</code> included) and
+<code>d tau/d qdd = M</code> from the analytic derivatives of recursive Newton-Euler;
+<code>d M/d q</code>, <code>d c/d (q, qd)</code> and <code>d g/d q</code> likewise. <code>M</code> and
+<code>c</code> do not depend on <code>q[1]</code> (the first joint turns the whole arm about the
+vertical), and the ModelStructure says so.</p>"#;
 
 const EXAMPLE: &str = r#"from fmpy import simulate_fmu
 res = simulate_fmu('UR10e_InverseDynamics.fmu', stop_time=0.01, step_size=0.001,
@@ -137,6 +162,33 @@ impl<A: Arm> Model for InverseDynamics<A> {
 
     fn tunable_changed(&mut self, v: &Values) {
         self.model.set_payload(declared::<A>().1.params.payload(v));
+    }
+
+    /// Every Real output with respect to `q`, `qd`, `qdd` (CS and ME: the model has no state).
+    fn jacobian(&mut self, v: &Values, jac: &mut Jacobian) -> Result<(), String> {
+        let l = &declared::<A>().1;
+        let (q, qd, qdd) = (
+            v.vector::<6>(l.q),
+            v.vector::<6>(l.qd),
+            v.vector::<6>(l.qdd),
+        );
+        let m = &self.model;
+        let d = inverse_dynamics_derivatives(m, &q, &qd, &qdd);
+        jac.block(l.tau, l.q, &d.dtau_dq);
+        jac.block(l.tau, l.qd, &d.dtau_dqd);
+        jac.block(l.tau, l.qdd, &d.mass);
+        let dm = mass_matrix_derivatives(m, &q);
+        let dm: SMatrix<f64, 36, 5> = SMatrix::from_fn(|r, k| dm[k + 1][(r / 6, r % 6)]);
+        jac.block(l.mass, tail(l.q), &dm);
+        let (cq, cv) = coriolis_torque_derivatives(m, &q, &qd);
+        jac.block(
+            l.coriolis,
+            tail(l.q),
+            &cq.fixed_columns::<5>(1).into_owned(),
+        );
+        jac.block(l.coriolis, l.qd, &cv);
+        jac.block(l.gravity, l.q, &gravity_derivative(m, &q));
+        Ok(())
     }
 
     fn save(&self, _: &mut Vec<f64>) {}

@@ -12,6 +12,8 @@ pub mod fk;
 pub mod ik;
 pub mod inverse_dynamics;
 pub mod jacobian;
+#[cfg(test)]
+mod jacobian_tests;
 pub mod observer;
 pub mod plant;
 pub mod ur10e;

@@ -2,10 +2,12 @@
 //! declarations (inputs, parameters, outputs) and its behaviour (start, outputs, step).
 
 use super::common::{home, DynParams, J6, JOINT_RANGE};
+use super::jacobian::Jacobian;
 use super::variables::{Builder, Group, Shape, Values};
 use super::Log;
 use crate::robot::dynamics::dopri5::{self, Fsal, Settings, StepControl};
 use crate::robot::dynamics::energy;
+use crate::robot::dynamics::forward_derivatives::forward_dynamics_derivatives;
 use crate::robot::dynamics::integrator::{advance, friction_step_limits, substep_count, State};
 use crate::robot::dynamics::DynModel;
 use crate::robot::family::RobotSpec;
@@ -250,6 +252,13 @@ roughly while <code>step_max * (viscous[j] + coulomb[j] / epsilon) / m_eff[j] &l
 warning at initialization naming the joint and the largest safe <code>step_max</code>. Solver 0
 keeps its substeps near that limit by itself (measured with a 1 N.m Coulomb friction on joint 6:
 about 11 substeps per 1 ms step, within 1e-8 of a fine RK4, where RK4 at 1 ms is off by 1.4).</p>
+<p>Directional derivatives are exact (analytic, to round-off) for every pair the ModelStructure
+lists: <code>d qdd/d q = -M^-1 d ID/d q</code>, <code>d qdd/d qd = -M^-1 d ID/d qd</code> (friction's
+slope included), <code>d qdd/d tau = d qdd/d tau_ext = M^-1</code>, <code>d energy/d qd = M qd</code>,
+<code>d energy/d q</code>; in Model Exchange <code>der(q) = qd</code> is the identity. In
+Co-Simulation the outputs' derivatives are with respect to the inputs at the current state
+(<code>q</code>, <code>qd</code> and <code>energy</code> do not depend on the inputs within a step).
+At a state whose mass matrix is not positive definite they are refused (fmi2Error).</p>
 <p>Note: the published link-6 inertia (Ixx = 0, Iyy = 0.0004, Izz = 0.0003 kg.m2) violates the
 triangle inequality Ixx + Izz &gt;= Iyy; it is used as published (M stays positive definite).</p>"#;
 
@@ -363,6 +372,31 @@ impl Plant {
         v.set_vector(o.qd, &s.qd);
         v.set_vector(o.qdd, &qdd);
         v.set_scalar(o.energy, energy::total(&self.model, &s.q, &s.qd));
+    }
+
+    /// The plant's rows of the Jacobian at the current state and inputs: `qdd` (= `der(qd)`)
+    /// with respect to the states `q`, `qd` and the inputs `tau`, `tau_ext` (both `M^-1`), and
+    /// `energy` with respect to the states. The state outputs' rows are the FMI layer's; in
+    /// Co-Simulation the state columns are skipped.
+    pub fn jacobian(
+        &self,
+        i: &PlantInputs,
+        o: &PlantOutputs,
+        v: &Values,
+        jac: &mut Jacobian,
+    ) -> Result<(), String> {
+        let s = &self.state;
+        let tau = Self::total_torque(i, v);
+        let d = forward_dynamics_derivatives(&self.model, &s.q, &s.qd, &tau)
+            .ok_or("the mass matrix is not positive definite at this state")?;
+        jac.block(o.qdd, o.q, &d.dqdd_dq);
+        jac.block(o.qdd, o.qd, &d.dqdd_dqd);
+        jac.block(o.qdd, i.tau, &d.minv);
+        jac.block(o.qdd, i.tau_ext, &d.minv);
+        let (de_dq, de_dqd) = energy::total_derivatives(&self.model, &s.q, &s.qd);
+        jac.block(o.energy, o.q, &de_dq.transpose());
+        jac.block(o.energy, o.qd, &de_dqd.transpose());
+        Ok(())
     }
 
     /// Advance by `h` with the chosen solver and report its substeps in `solver_steps`; on

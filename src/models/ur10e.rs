@@ -7,11 +7,15 @@ use super::arm::{text, Arm, Ur10e};
 use super::common::{
     declare_position, declare_quaternion, set_position, set_quaternion, ToolParams,
 };
+use super::jacobian::Jacobian;
 use super::observer::{ObserverCore, ObserverOutputs, ObserverParams, OBSERVER_DOC};
 use super::plant::{Plant, PlantInputs, PlantOutputs, PLANT_DOC};
 use super::variables::{Builder, Group, ModelInfo, Values};
 use super::{Log, Model};
 use crate::robot::fk::tcp;
+use crate::robot::jacobian::TcpKinematics;
+use crate::robot::rotation_derivatives as rotd;
+use nalgebra::Matrix3x6;
 use std::marker::PhantomData;
 
 pub struct Layout {
@@ -38,10 +42,20 @@ fn declared<A: Arm>() -> &'static (ModelInfo, Layout) {
         let quat = declare_quaternion(&mut b, &[], &[outputs.q], &pose_init);
         let detection = ObserverOutputs::declare(&mut b, &[]);
         b.default_tolerance(1e-8);
-        let info = b.finish(text::<A>(&format!("{PLANT_DOC}\n<h3>Built-in observer</h3>\n{OBSERVER_DOC}")), text::<A>(EXAMPLE));
+        b.exact_jacobian();
+        let info = b.finish(text::<A>(&format!("{PLANT_DOC}\n<h3>Built-in observer</h3>\n{OBSERVER_DOC}\n{DERIVATIVES_DOC}")), text::<A>(EXAMPLE));
         (info, Layout { inputs, tool, observer, outputs, pos, quat, detection })
     })
 }
+
+const DERIVATIVES_DOC: &str = r#"<p>Directional derivatives: the plant's (above), and the TCP pose
+<code>x, y, z</code> and quaternion with respect to the state <code>q</code> (Model Exchange), from
+the base-frame Jacobian (<code>d p/d q</code> its linear rows; the quaternion's through
+<code>d R/d q_k = [J_w,k]x R</code>), exact to round-off. The observer's <code>r</code> is a
+discrete-time output (it changes only at communication points, in Model Exchange at the sampling
+events) and depends on no input or state between them: its rows are zero, which is exact.
+<code>collision</code> and <code>collision_joint</code> are Boolean and Integer, outside the
+Jacobian.</p>"#;
 
 const EXAMPLE: &str = r#"from fmpy import simulate_fmu
 import numpy as np
@@ -120,6 +134,22 @@ impl<A: Arm> Model for WholeRobot<A> {
 
     fn model_exchange(&mut self) {
         self.observer.sampled = true;
+    }
+
+    fn jacobian(&mut self, v: &Values, jac: &mut Jacobian) -> Result<(), String> {
+        let l = &declared::<A>().1;
+        self.plant.jacobian(&l.inputs, &l.outputs, v, jac)?;
+        // The TCP pose with respect to the joint angles (state columns: Model Exchange only).
+        let k = TcpKinematics::new(self.plant.model.dh(), &self.plant.state.q, &l.tool.frame(v));
+        for (i, g) in l.pos.iter().enumerate() {
+            jac.block(*g, l.outputs.q, &k.jacobian.row(i).into_owned());
+        }
+        let w: Matrix3x6<f64> = k.jacobian.fixed_view::<3, 6>(3, 0).into_owned();
+        let dquat = rotd::quaternion(&k.tcp.quat(), &w);
+        for (i, g) in l.quat.iter().enumerate() {
+            jac.block(*g, l.outputs.q, &dquat.row(i).into_owned());
+        }
+        Ok(())
     }
 
     fn states(&self, x: &mut [f64]) {
