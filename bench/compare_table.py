@@ -19,6 +19,9 @@ ROWS = [
     ("mass matrix", "mass matrix", "mass matrix", "Pinocchio crba", 0.7),
     ("Coriolis matrix", "coriolis matrix", "coriolis matrix", "Pinocchio computeCoriolisMatrix", 0.4),
     ("forward dynamics", "forward dynamics", "forward dynamics", "Pinocchio aba", 0.4),
+    ("RNEA derivatives", "rnea derivatives", "rnea derivatives", "Pinocchio computeRNEADerivatives", 0.5),
+    ("forward dynamics derivatives", "forward dynamics derivatives", "aba derivatives",
+     "Pinocchio computeABADerivatives", 0.5),
     ("IK, all solutions", "ik", "ik (classic)", "classic ur_kinematics (C++)", 0.5),
     ("IK vs CLIK", "ik", "ik (pinocchio clik)", "Pinocchio CLIK, Newton from 0.05 rad", None),
     ("RK4 substep", "rk4 substep", "rk4 substep (mujoco)", "MuJoCo mj_step, RK4", 0.4),
@@ -89,7 +92,7 @@ def main():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(8, 4.8))
+    fig, ax = plt.subplots(figsize=(8, 5.6))
     y = list(range(len(table)))[::-1]
     colors = ["#2ca02c" if t[4] is None or t[3] <= t[4] else "#d62728" for t in table]
     ax.barh(y, [t[3] for t in table], height=0.6, color=colors)

@@ -10,12 +10,14 @@
 // (our results on the first states) and ur10e.mjb (the MuJoCo model built by
 // bench/mujoco_model.py from the same model.txt).
 
+#include <pinocchio/algorithm/aba-derivatives.hpp>
 #include <pinocchio/algorithm/aba.hpp>
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/jacobian.hpp>
 #include <pinocchio/algorithm/joint-configuration.hpp>
 #include <pinocchio/algorithm/kinematics.hpp>
+#include <pinocchio/algorithm/rnea-derivatives.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
 #include <pinocchio/multibody.hpp>
 #include <pinocchio/spatial.hpp>
@@ -288,12 +290,15 @@ static int check(const std::string &dir) {
   Engines e(dir);
   std::vector<State> pool = read_states(dir + "/states.bin");
   std::vector<double> ours = read_doubles(dir + "/ours.bin");
-  const size_t per = 6 * 12 + 36 + 6 + 6 + 36 + 36 + 6 + 12 + 1 + 48;
+  const size_t per = 6 * 12 + 36 + 6 + 6 + 36 + 36 + 6 + 12 + 1 + 48 + 5 * 36;
   const size_t n = ours.size() / per;
   double worst[9] = {0};
   const char *names[9] = {"fk (6 link frames)", "fk+jacobian", "rnea", "gravity", "mass matrix",
                           "coriolis matrix", "forward dynamics (as M dqdd)", "rk4 substep (vs MuJoCo)", "-"};
   size_t ik_states = 0, ik_matched = 0, clik_ok = 0, clik_iters = 0;
+  // Derivatives: max |ours - reference| / max |reference| per matrix (relative to its scale).
+  const char *dnames[5] = {"rnea d tau/d q", "rnea d tau/d qd", "aba d qdd/d q", "aba d qdd/d qd", "aba M^-1"};
+  double dworst[5] = {0};
   double ik_worst_pose = 0, clik_worst = 0, fd_forward = 0;
   for (size_t k = 0; k < n; ++k) {
     const State &s = pool[k];
@@ -362,6 +367,19 @@ static int check(const std::string &dir) {
       }
       all = all && best < 1e-9;
     }
+    // Derivatives (our row-major matrices, after the IK block): RNEA's at (q, qd, qdd), ABA's
+    // at (q, qd, tau); data.Minv has its upper triangle only.
+    pin::computeRNEADerivatives(e.model, e.data, s.q, s.qd, s.qdd);
+    const Mat6 rq = e.data.dtau_dq, rv = e.data.dtau_dv;
+    pin::computeABADerivatives(e.model, e.data, s.q, s.qd, s.tau);
+    Mat6 minv = e.data.Minv;
+    minv.triangularView<Eigen::StrictlyLower>() = minv.transpose();
+    const Mat6 ref[5] = {rq, rv, e.data.ddq_dq, e.data.ddq_dv, minv};
+    for (int m = 0; m < 5; ++m, o += 36) {
+      double diff = 0;
+      for (int i = 0; i < 36; ++i) diff = std::max(diff, std::fabs(ref[m](i / 6, i % 6) - o[i]));
+      dworst[m] = std::max(dworst[m], diff / std::max(ref[m].cwiseAbs().maxCoeff(), 1e-300));
+    }
     for (int c = 0; c < nc; ++c) {
       Vec6 qc;
       for (int i = 0; i < 6; ++i) qc[i] = sols[c][i];
@@ -389,6 +407,10 @@ static int check(const std::string &dir) {
   std::printf("  %-30s %zu of %zu converged to 1e-12 (mean %.2f Newton iterations), max |q - q_state| %.1e\n",
               "ik (pinocchio clik)", clik_ok, ik_states, clik_ok ? double(clik_iters) / clik_ok : 0.0, clik_worst);
   ok = ok && ik_matched * 100 >= ik_states * 99 && clik_ok * 100 >= ik_states * 99;
+  for (int m = 0; m < 5; ++m) {
+    std::printf("  %-30s %.3e relative %s\n", dnames[m], dworst[m], dworst[m] <= 1e-9 ? "ok" : "FAIL (> 1e-9)");
+    ok = ok && dworst[m] <= 1e-9;
+  }
   return ok ? 0 : 1;
 }
 
@@ -427,6 +449,14 @@ static int time_all(const std::string &dir) {
   std::printf("mass matrix\t%.2f\n", sweep(pool, [&](const State &s) { pin::crba(e.model, e.data, s.q); escape(e.data); }));
   std::printf("coriolis matrix\t%.2f\n", sweep(pool, [&](const State &s) { pin::computeCoriolisMatrix(e.model, e.data, s.q, s.qd); escape(e.data); }));
   std::printf("forward dynamics\t%.2f\n", sweep(pool, [&](const State &s) { pin::aba(e.model, e.data, s.q, s.qd, s.tau); escape(e.data); }));
+  std::printf("rnea derivatives\t%.2f\n", sweep(pool, [&](const State &s) {
+                pin::computeRNEADerivatives(e.model, e.data, s.q, s.qd, s.qdd);
+                escape(e.data);
+              }));
+  std::printf("aba derivatives\t%.2f\n", sweep(pool, [&](const State &s) {
+                pin::computeABADerivatives(e.model, e.data, s.q, s.qd, s.tau);
+                escape(e.data);
+              }));
   double sols[8][6];
   std::printf("ik (classic)\t%.2f\n", sweep(pool, [&](const State &s) {
                 int n = classic_ik(e.L, Ts[idx(s)].data(), sols);

@@ -6,7 +6,7 @@
 //!     masses, centres of mass and inertia tensors in the link frames, gravity, all printed with
 //!     round-trip precision), DIR/states.bin (N seeded random states q, qd, qdd, tau) and
 //!     DIR/ours.bin (our results on the first CHECKED states, which the C++ side compares with
-//!     its own to 1e-12).
+//!     its own: to 1e-12, and the derivatives to 1e-9 of each matrix's largest entry).
 //! cargo run --release --example bench_compare -- time DIR
 //!     times every operation once over the whole pool (after one warm-up sweep) and prints
 //!     `op<TAB>ns per call`.
@@ -21,8 +21,10 @@ use std::time::Instant;
 use ur10e_fmu::robot::dynamics::coriolis::coriolis_matrix;
 use ur10e_fmu::robot::dynamics::crba::mass_matrix;
 use ur10e_fmu::robot::dynamics::forward::forward_dynamics;
+use ur10e_fmu::robot::dynamics::forward_derivatives::forward_dynamics_derivatives;
 use ur10e_fmu::robot::dynamics::integrator::{rk4_substep, State};
 use ur10e_fmu::robot::dynamics::rnea::{gravity_torque, rnea};
+use ur10e_fmu::robot::dynamics::rnea_derivatives::rnea_derivatives;
 use ur10e_fmu::robot::dynamics::DynModel;
 use ur10e_fmu::robot::fk::{ChainFrames, Frame};
 use ur10e_fmu::robot::ik;
@@ -132,7 +134,9 @@ fn write(dir: &str, n: usize) {
         }
         // Per checked state: 6 link frames (R row-major, p), flange J (6x6 row-major), rnea, g,
         // M, C (row-major), qdd of forward dynamics, the RK4 substep (q, qd), IK (count, then
-        // 8 solutions, zeros where invalid).
+        // 8 solutions, zeros where invalid), then the derivatives (row-major): d tau/d q,
+        // d tau/d qd of RNEA at (q, qd, qdd), d qdd/d q, d qdd/d qd, M^-1 of forward dynamics
+        // at (q, qd, tau).
         kin.set(m.dh(), &q, &tool);
         for f in &kin.chain.frames[1..] {
             put(&mut ours, (0..9).map(|i| f.rot[(i / 3, i % 3)]));
@@ -155,6 +159,11 @@ fn write(dir: &str, n: usize) {
         put(&mut ours, [sol.count as f64]);
         for b in 0..8 {
             put(&mut ours, sol.q[b].iter().copied());
+        }
+        let rd = rnea_derivatives(&m, &q, &qd, &qdd);
+        let fd = forward_dynamics_derivatives(&m, &q, &qd, &tau).unwrap();
+        for mat in [rd.dtau_dq, rd.dtau_dqd, fd.dqdd_dq, fd.dqdd_dqd, fd.minv] {
+            put(&mut ours, (0..36).map(|i| mat[(i / 6, i % 6)]));
         }
     }
     std::fs::write(format!("{dir}/states.bin"), states).unwrap();
@@ -234,6 +243,18 @@ fn time(dir: &str, only: Option<&str>) {
             "forward dynamics",
             sweep(pool("forward dynamics"), |s| {
                 forward_dynamics(&m, &s.q, &s.qd, &s.tau)
+            }),
+        ),
+        (
+            "rnea derivatives",
+            sweep(pool("rnea derivatives"), |s| {
+                rnea_derivatives(&m, &s.q, &s.qd, &s.qdd)
+            }),
+        ),
+        (
+            "forward dynamics derivatives",
+            sweep(pool("forward dynamics derivatives"), |s| {
+                forward_dynamics_derivatives(&m, &s.q, &s.qd, &s.tau)
             }),
         ),
         (
