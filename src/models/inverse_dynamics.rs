@@ -178,7 +178,16 @@ impl<A: Arm> Model for InverseDynamics<A> {
         jac.block(l.tau, l.qd, &d.dtau_dqd);
         jac.block(l.tau, l.qdd, &d.mass);
         let dm = mass_matrix_derivatives(m, &q);
-        let dm: SMatrix<f64, 36, 5> = SMatrix::from_fn(|r, k| dm[k + 1][(r / 6, r % 6)]);
+        // M[i, j] depends on q[k] only for k > min(i, j) (joints up to min(i, j) turn both
+        // axes and the composite body together): exact zeros elsewhere.
+        let dm: SMatrix<f64, 36, 5> = SMatrix::from_fn(|r, c| {
+            let (i, j, k) = (r / 6, r % 6, c + 1);
+            if k > i.min(j) {
+                dm[k][(i, j)]
+            } else {
+                0.0
+            }
+        });
         jac.block(l.mass, tail(l.q), &dm);
         let (cq, cv) = coriolis_torque_derivatives(m, &q, &qd);
         jac.block(

@@ -8,12 +8,13 @@
 //!
 //! One pass: the base-frame kinematics of [`rnea_derivatives`](super::rnea_derivatives) give
 //! `M` (from the composite inertias) and the bias (the forward pass at `qdd = 0`); `M = L D L^T`
-//! gives `qdd` and `M^-1`; a second forward pass at `qdd` gives the inverse-dynamics
-//! derivatives, and two 6x6 products finish.
+//! gives `qdd` and `M^-1`; the forward pass is affine in `qdd`, so adding the accelerations'
+//! part gives it at `qdd`, then the inverse-dynamics derivatives, and two 6x6 products finish.
 
 use super::forward::Ldlt;
 use super::rnea_derivatives::{
-    body_forces, friction_derivative, joint_torques, rnea_derivatives_kin, Kinematics,
+    add_accelerations, body_forces, friction_derivative, joint_torques, rnea_derivatives_kin,
+    Kinematics,
 };
 use super::DynModel;
 use nalgebra::{Matrix6, Vector6};
@@ -45,13 +46,13 @@ pub fn forward_dynamics_derivatives(
     let b = model.bodies(q);
     let k = Kinematics::new(&b, qd);
     let mass = k.mass_matrix(&model.armature);
-    let (_, f0) = body_forces(&k, &b, &model.gravity, &Vector6::zeros());
-    let bias = joint_torques(&k, &f0) + model.friction.torque(qd);
+    let (mut w, mut f) = body_forces(&k, &b, &model.gravity, &Vector6::zeros());
+    let bias = joint_torques(&k, &f) + model.friction.torque(qd);
     let ldlt = Ldlt::new(&mass)?;
     let qdd = ldlt.solve(&(tau - bias));
     let minv = ldlt.inverse();
-    let (w, f) = body_forces(&k, &b, &model.gravity, &qdd);
-    let mut d = rnea_derivatives_kin(model, &k, &w, &f, &qdd);
+    add_accelerations(&k, &b, &qdd, &mut w, &mut f);
+    let mut d = rnea_derivatives_kin(model, &k, &w, &f, &qdd, mass);
     let df = friction_derivative(&model.friction, qd);
     for j in 0..6 {
         d.dtau_dqd[(j, j)] += df[j];

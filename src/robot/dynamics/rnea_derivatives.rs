@@ -72,6 +72,8 @@ pub(crate) struct Kinematics {
     pub momentum: [Force; 6],
     /// `I^c_j s_j`.
     pub i_s: [Force; 6],
+    /// Each body's velocity-product force `v_j x* I_j v_j`.
+    pub vxh: [Force; 6],
 }
 
 impl Kinematics {
@@ -92,6 +94,7 @@ impl Kinematics {
         let mut rate = [Inertia::default(); 6];
         let mut momentum = [Force::zero(); 6];
         let mut i_s = [Force::zero(); 6];
+        let mut vxh = [Force::zero(); 6];
         let mut c = Inertia::default();
         let mut r = Inertia::default();
         let mut h = Force::zero();
@@ -103,7 +106,9 @@ impl Kinematics {
                 &b.inertia_com[k],
                 &v[k],
             ));
-            h = h.add(&b.inertia[k].apply(&v[k]));
+            let hk = b.inertia[k].apply(&v[k]);
+            vxh[k] = v[k].cross_force(&hk);
+            h = h.add(&hk);
             comp[k] = c;
             rate[k] = r;
             momentum[k] = h;
@@ -118,6 +123,7 @@ impl Kinematics {
             rate,
             momentum,
             i_s,
+            vxh,
         }
     }
 
@@ -156,12 +162,30 @@ pub(crate) fn body_forces(
     for j in 0..6 {
         w[j] = a.cross(&k.s[j]).add(&v_prev.cross(&k.u[j]));
         a = a.add(&k.u[j].scale(k.qd[j])).add(&k.s[j].scale(qdd[j]));
-        let inertia = &b.inertia[j];
-        let h = inertia.apply(&k.v[j]);
-        f[j] = inertia.apply(&a).add(&k.v[j].cross_force(&h));
+        f[j] = b.inertia[j].apply(&a).add(&k.vxh[j]);
         v_prev = k.v[j];
     }
     (w, f)
+}
+
+/// [`body_forces`] at `qdd` from its result at `qdd = 0` (both are affine in `qdd`): with
+/// `alpha_j = sum_{l <= j} s_l qdd_l`, `w_j += alpha_{j-1} x s_j` and `f_j += I_j alpha_j`.
+#[inline]
+pub(crate) fn add_accelerations(
+    k: &Kinematics,
+    b: &Bodies,
+    qdd: &Vector6<f64>,
+    w: &mut [Motion; 6],
+    f: &mut [Force; 6],
+) {
+    let mut alpha = Motion::zero();
+    for j in 0..6 {
+        if j > 0 {
+            w[j] = w[j].add(&alpha.cross(&k.s[j]));
+        }
+        alpha = alpha.add(&k.s[j].scale(qdd[j]));
+        f[j] = f[j].add(&b.inertia[j].apply(&alpha));
+    }
 }
 
 /// The links' torques `s_i . sum_{k >= i} f_k` of the body forces `f`.
@@ -177,7 +201,8 @@ pub(crate) fn joint_torques(k: &Kinematics, f: &[Force; 6]) -> Vector6<f64> {
 }
 
 /// The derivatives of the links' inverse dynamics `M qdd + C qd + g` (armature in `M`, no
-/// friction) from the kinematics `k` and the forward pass `(w, f)` of [`body_forces`] at `qdd`.
+/// friction) from the kinematics `k` and the forward pass `(w, f)` of [`body_forces`] at `qdd`;
+/// `mass` is `M` ([`Kinematics::mass_matrix`]), passed through.
 #[inline]
 pub(crate) fn rnea_derivatives_kin(
     model: &DynModel,
@@ -185,12 +210,13 @@ pub(crate) fn rnea_derivatives_kin(
     w: &[Motion; 6],
     f: &[Force; 6],
     qdd: &Vector6<f64>,
+    mass: Matrix6<f64>,
 ) -> RneaDerivatives {
     let mut out = RneaDerivatives {
         tau: Vector6::zeros(),
         dtau_dq: Matrix6::zeros(),
         dtau_dqd: Matrix6::zeros(),
-        mass: k.mass_matrix(&model.armature),
+        mass,
     };
     let mut fc = Force::zero();
     for i in (0..6).rev() {
@@ -238,7 +264,7 @@ pub fn rnea_derivatives(
     let b = model.bodies(q);
     let k = Kinematics::new(&b, qd);
     let (w, f) = body_forces(&k, &b, &model.gravity, qdd);
-    rnea_derivatives_kin(model, &k, &w, &f, qdd)
+    rnea_derivatives_kin(model, &k, &w, &f, qdd, k.mass_matrix(&model.armature))
 }
 
 /// `d (C qd) / d q` and `d (C qd) / d qd` of the Coriolis and centrifugal torques
@@ -253,7 +279,7 @@ pub fn coriolis_torque_derivatives(
     let k = Kinematics::new(&b, qd);
     let zero = Vector6::zeros();
     let (w, f) = body_forces(&k, &b, &Vector3::zeros(), &zero);
-    let d = rnea_derivatives_kin(model, &k, &w, &f, &zero);
+    let d = rnea_derivatives_kin(model, &k, &w, &f, &zero, Matrix6::zeros());
     (d.dtau_dq, d.dtau_dqd)
 }
 
@@ -268,7 +294,7 @@ pub fn mass_matrix_derivatives(model: &DynModel, q: &Vector6<f64>) -> [Matrix6<f
     for j in 0..6 {
         let e = Vector6::from_fn(|r, _| if r == j { 1.0 } else { 0.0 });
         let (w, f) = body_forces(&k, &b, &Vector3::zeros(), &e);
-        let d = rnea_derivatives_kin(model, &k, &w, &f, &e);
+        let d = rnea_derivatives_kin(model, &k, &w, &f, &e, Matrix6::zeros());
         for (kq, dm) in out.iter_mut().enumerate() {
             for i in 0..6 {
                 dm[(i, j)] = d.dtau_dq[(i, kq)];
