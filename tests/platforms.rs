@@ -359,9 +359,21 @@ fn hosts() -> &'static Hosts {
         let linux = dir.join("fmu_host");
         let windows = dir.join("fmu_host.exe");
         let s = src.to_str().unwrap();
+        // -ffp-contract=off: the host computes its inputs as `base + amp * triangle`, and a C
+        // compiler may fuse that into one multiply-add where the target has one (clang, hence
+        // zig cc, does by default on aarch64: the aarch64 host then fed other input bits and
+        // FK's digest differed by 2 ulps in x after 5 steps). Every host is compiled so.
         compile(
             "gcc",
-            &["-O2", "-Wall", "-o", linux.to_str().unwrap(), s, "-ldl"],
+            &[
+                "-O2",
+                "-Wall",
+                "-ffp-contract=off",
+                "-o",
+                linux.to_str().unwrap(),
+                s,
+                "-ldl",
+            ],
             "Linux host",
         );
         let mingw = "x86_64-w64-mingw32-gcc";
@@ -370,6 +382,7 @@ fn hosts() -> &'static Hosts {
             &[
                 "-O2",
                 "-Wall",
+                "-ffp-contract=off",
                 "-static",
                 "-o",
                 windows.to_str().unwrap(),

@@ -7,6 +7,9 @@
 # - win64: Debian's Rust 1.96 (rustc-web, cargo-web) with the std source of exactly that compiler
 #   (rust-web-src, for -Zbuild-std), mingw-w64's gcc as the linker, and Wine to test the DLL.
 #   Debian 12 (bookworm) packages; needs root (or sudo) for apt-get.
+# - aarch64-linux (FMI 3.0 archives): the same Debian Rust builds std for aarch64 (-Zbuild-std),
+#   zig links it for glibc 2.17; qemu-user (7.2) and the aarch64 glibc (libc6-arm64-cross, the
+#   loader and libc that `qemu-aarch64 -L /usr/aarch64-linux-gnu` gives the test host) run it.
 # - linux64 for glibc 2.17: zig and cargo-zigbuild from PyPI, in the venv .toolchains/.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -17,6 +20,8 @@ APT_PINNED=(
     rust-web-src=1.96.0+dfsg1-1~deb12u2
     gcc-mingw-w64-x86-64=12.2.0-14+25.2
     wine64=8.0~repack-4
+    qemu-user=1:7.2+dfsg-7+deb12u18+b3
+    libc6-arm64-cross=2.36-8cross1
 )
 
 need=()
@@ -55,4 +60,5 @@ if [ ! -x "$venv/bin/cargo-zigbuild" ] || [ "$(cat "$stamp" 2>/dev/null)" != "$w
     "$venv/bin/python" -m pip install --quiet --disable-pip-version-check -r "$req"
     echo "$want" > "$stamp"
 fi
-echo "toolchains: ready (win64: Debian Rust 1.96 + mingw-w64 + Wine; linux64: zig in $venv)" >&2
+echo "toolchains: ready (win64: Debian Rust 1.96 + mingw-w64 + Wine; linux64: zig in $venv;" \
+     "aarch64-linux: Debian Rust 1.96 + zig, qemu-user)" >&2

@@ -15,7 +15,9 @@
  * Reals (H, BASE, AMP) are written as the 16 hex digits of their IEEE-754 bits, so no decimal
  * conversion of either C library is involved, and the inputs use only additions,
  * multiplications and divisions (no maths library): both hosts feed the library the same bits.
- * Exit code 0 when every check held. */
+ * Exit code 0 when every check held. Compile with -ffp-contract=off: `BASE + AMP * triangle` must
+ * not become a fused multiply-add where the target has one (clang does so by default on
+ * aarch64), or the hosts feed different bits. */
 #include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -167,7 +169,10 @@ static int read_plan(const char *path) {
     return guid[0] && foreign_guid[0] ? 0 : fail("the plan names no guid or foreign_guid");
 }
 
-/* FNV-1a, 64 bits, over the bytes of every value (both targets are little-endian). */
+/* FNV-1a, 64 bits, over the bytes of every output value of every step, in the plan's order
+ * (Reals as IEEE-754 doubles, Integers and Booleans as 32-bit ints; every target is
+ * little-endian). Statuses are not folded in: `worst` reports them. tests/host/fmu_host3.c
+ * digests the same bytes, so an FMI 3.0 library with the same outputs gives the same digest. */
 static uint64_t digest = 1469598103934665603ull;
 static void fold(const void *p, size_t n) {
     const unsigned char *b = (const unsigned char *)p;
@@ -188,7 +193,6 @@ static long calls;
 static void note(fmi2Status s) {
     calls++;
     if (s > worst) worst = s;
-    fold(&s, sizeof s);
 }
 
 static void set_inputs(fmi2Component c, long k) {
