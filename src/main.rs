@@ -8,6 +8,7 @@
 //!
 //! Options:
 //! - `--check`: only compare the generated XML and docs/interface.md with the committed files;
+//! - `--generate-only`: only write the generated XML and docs/interface.md (no library build);
 //! - `--require-all-platforms`: fail instead of leaving a platform out (the test command);
 //! - `--panic-probe DIR`: instead of the FMUs, build test-only libraries with the `panic-probe`
 //!   feature into `DIR/<platform>/` (both platforms required).
@@ -17,7 +18,7 @@ mod targets;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use targets::{Built, Options};
-use ur10e_fmu::export::{archive, guid, markdown, xml};
+use ur10e_fmu::export::{archive, guid, markdown, xml, xml3};
 use ur10e_fmu::models::arm::Ur10e;
 use ur10e_fmu::models::{all_infos, robot_infos};
 
@@ -63,6 +64,13 @@ fn generated_files(root: &Path) -> Vec<(PathBuf, String)> {
             )
         })
         .collect();
+    let md3_dir = md_dir.join("fmi3");
+    files.extend(infos.iter().map(|info| {
+        (
+            md3_dir.join(format!("{}.xml", info.identifier)),
+            xml3::model_description(info),
+        )
+    }));
     files.push((
         root.join("docs").join("interface.md"),
         markdown::interface_md(&robot_infos::<Ur10e>()),
@@ -190,9 +198,10 @@ fn main() -> ExitCode {
         Some(Some(dir)) => build_probes(&root, &dir),
         None => {
             let check_only = args.iter().any(|a| a == "--check");
+            let generate_only = args.iter().any(|a| a == "--generate-only");
             let strict = args.iter().any(|a| a == "--require-all-platforms");
             write_generated(&root, check_only).and_then(|()| {
-                if check_only {
+                if check_only || generate_only {
                     Ok(())
                 } else {
                     build_fmus(&root, strict)

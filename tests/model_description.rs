@@ -28,6 +28,37 @@ fn committed_model_descriptions_match_the_declarations() {
 }
 
 #[test]
+fn committed_fmi3_model_descriptions_match_the_declarations() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("modelDescription/fmi3");
+    let stale: Vec<String> = all_infos()
+        .into_iter()
+        .map(|info| dir.join(format!("{}.xml", info.identifier)))
+        .zip(all_infos())
+        .filter(|(path, info)| {
+            std::fs::read_to_string(path).unwrap_or_default()
+                != ur10e_fmu::export::xml3::model_description(info)
+        })
+        .map(|(path, _)| path.display().to_string())
+        .collect();
+    assert!(
+        stale.is_empty(),
+        "generated FMI 3.0 XML differs from {stale:?}: run `cargo run --release` and review the diff"
+    );
+}
+
+#[test]
+fn fmi3_tokens_are_distinct_from_each_other_and_from_the_fmi2_guids() {
+    use ur10e_fmu::export::guid::instantiation_token;
+    let infos = all_infos();
+    let mut all: Vec<String> = infos.iter().map(|i| interface_guid(i)).collect();
+    all.extend(infos.iter().map(|i| instantiation_token(i)));
+    let n = all.len();
+    all.sort();
+    all.dedup();
+    assert_eq!(all.len(), n);
+}
+
+#[test]
 fn committed_interface_page_matches_the_declarations() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/interface.md");
     let committed = std::fs::read_to_string(&path).unwrap_or_default();

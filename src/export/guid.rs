@@ -51,7 +51,12 @@ pub fn interface_text(info: &ModelInfo) -> String {
 }
 
 pub fn interface_guid(info: &ModelInfo) -> String {
-    let d = Sha256::digest(interface_text(info).as_bytes());
+    uuid_of(&interface_text(info))
+}
+
+/// An RFC 9562 version-8 UUID from the SHA-256 digest of `text`.
+fn uuid_of(text: &str) -> String {
+    let d = Sha256::digest(text.as_bytes());
     let mut b = [0u8; 16];
     b.copy_from_slice(&d[..16]);
     b[6] = (b[6] & 0x0f) | 0x80; // version 8
@@ -65,4 +70,21 @@ pub fn interface_guid(info: &ModelInfo) -> String {
         &h[16..20],
         &h[20..32]
     )
+}
+
+/// The FMI 3.0 interface: the FMI 2.0 interface text, and how the FMI 3.0 writer lays it out
+/// (each declared run as one variable: its name, shape and first element), under its own epoch,
+/// so the token never equals an FMI 2.0 GUID.
+pub fn interface_text3(info: &ModelInfo) -> String {
+    let mut s = format!("fmi3\n{}", interface_text(info));
+    for a in &info.arrays {
+        let _ = writeln!(s, "array {} {:?} {} {}", a.name, a.shape, a.first, a.len);
+    }
+    s
+}
+
+/// The FMI 3.0 `instantiationToken`: the GUID rule ([`interface_guid`]'s digest and format)
+/// over [`interface_text3`].
+pub fn instantiation_token(info: &ModelInfo) -> String {
+    uuid_of(&interface_text3(info))
 }

@@ -10,3 +10,4 @@ pub mod guid;
 pub mod markdown;
 pub mod units;
 pub mod xml;
+pub mod xml3;

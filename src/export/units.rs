@@ -26,3 +26,27 @@ pub fn base_unit(name: &str) -> Option<[i32; 8]> {
 }
 
 pub const BASE_NAMES: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
+
+/// The FMI 3.0 declared type of a unit (`<Float64Type name=... quantity=... unit=...>`): a
+/// quantity name per unit the models use.
+pub fn quantity(unit: &str) -> Option<&'static str> {
+    Some(match unit {
+        "1" => "Dimensionless",
+        "m" => "Length",
+        "m/s" => "Velocity",
+        "m/s2" => "Acceleration",
+        "m3" => "LengthCubed",
+        "rad" => "Angle",
+        "rad/s" => "AngularVelocity",
+        "rad/s2" => "AngularAcceleration",
+        "s" => "Time",
+        "1/s" => "Rate",
+        "1/s2" => "RateSquared",
+        "kg" => "Mass",
+        "kg.m2" => "MomentOfInertia",
+        "N.m" => "Torque",
+        "J" => "Energy",
+        "N.m.s/rad" => "RotationalDampingCoefficient",
+        _ => return None,
+    })
+}

@@ -34,7 +34,7 @@ pub fn used_units(info: &ModelInfo) -> Vec<&'static str> {
     units
 }
 
-type W = Writer<Cursor<Vec<u8>>>;
+pub(super) type W = Writer<Cursor<Vec<u8>>>;
 
 fn start<'a>(name: &'a str, attrs: &[(&str, &str)]) -> BytesStart<'a> {
     let mut e = BytesStart::new(name);
@@ -44,11 +44,11 @@ fn start<'a>(name: &'a str, attrs: &[(&str, &str)]) -> BytesStart<'a> {
     e
 }
 
-fn empty(w: &mut W, name: &str, attrs: &[(&str, &str)]) -> std::io::Result<()> {
+pub(super) fn empty(w: &mut W, name: &str, attrs: &[(&str, &str)]) -> std::io::Result<()> {
     w.write_event(Event::Empty(start(name, attrs)))
 }
 
-fn open(w: &mut W, name: &str, attrs: &[(&str, &str)]) -> std::io::Result<()> {
+pub(super) fn open(w: &mut W, name: &str, attrs: &[(&str, &str)]) -> std::io::Result<()> {
     w.write_event(Event::Start(start(name, attrs)))
 }
 
@@ -64,7 +64,7 @@ fn unknowns(w: &mut W, list: &str, items: &[(u32, &[u32])]) -> std::io::Result<(
     close(w, list)
 }
 
-fn close(w: &mut W, name: &str) -> std::io::Result<()> {
+pub(super) fn close(w: &mut W, name: &str) -> std::io::Result<()> {
     w.write_event(Event::End(BytesEnd::new(name)))
 }
 

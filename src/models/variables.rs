@@ -165,11 +165,64 @@ pub struct ModelInfo {
     pub default_tolerance: Option<f64>,
     /// The Model Exchange view.
     pub me: MeView,
+    /// The declared runs in declaration order, with their shapes: FMI 2.0 spells each as
+    /// scalars (`q[1]`..), FMI 3.0 as one array variable.
+    pub arrays: Vec<ArrayDecl>,
+}
+
+/// The value reference of `time` where every run is one variable (FMI 3.0).
+pub const TIME_ARRAY_VR: u32 = 0;
+
+/// One declared run of variables: a scalar, a vector or a matrix, its elements the variables
+/// `first..first + len` (row-major).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ArrayDecl {
+    /// The name without the index (`q`, `R`, `tcp.x`).
+    pub name: String,
+    pub shape: Shape,
+    pub first: u32,
+    pub len: u32,
+}
+
+impl ArrayDecl {
+    pub fn group(&self) -> Group {
+        Group {
+            first: self.first,
+            len: self.len,
+        }
+    }
+
+    /// The value reference of the run as one variable (FMI 3.0's arrays): its first element's
+    /// plus one, so 0 is free for the independent variable `time` ([`TIME_ARRAY_VR`]).
+    pub fn array_vr(&self) -> u32 {
+        self.first + 1
+    }
+
+    /// The array's dimensions (none for a scalar).
+    pub fn dims(&self) -> Vec<usize> {
+        match self.shape {
+            Shape::Scalar => vec![],
+            Shape::Vector(n) => vec![n],
+            Shape::Matrix(r, c) => vec![r, c],
+        }
+    }
 }
 
 impl ModelInfo {
     pub fn var(&self, vr: u32) -> Option<&VarDecl> {
         self.variables.get(vr as usize)
+    }
+
+    /// The declared run that holds the variable `vr`.
+    pub fn array_of(&self, vr: u32) -> Option<&ArrayDecl> {
+        let i = self.arrays.partition_point(|a| a.first + a.len <= vr);
+        self.arrays.get(i).filter(|a| a.first <= vr)
+    }
+
+    /// The run whose [`ArrayDecl::array_vr`] is `vr`.
+    pub fn array_by_vr(&self, vr: u32) -> Option<&ArrayDecl> {
+        let first = vr.checked_sub(1)?;
+        self.array_of(first).filter(|a| a.first == first)
     }
 
     /// The state whose derivative is `vr`, if any (the XML's `derivative` attribute).
@@ -191,7 +244,7 @@ impl ModelInfo {
 }
 
 /// The shape of a declared run: a scalar, a vector `name[i]` or a matrix `name[r,c]`.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Shape {
     Scalar,
     Vector(usize),
@@ -207,11 +260,14 @@ pub struct Builder {
     /// (state, derivative, extra dependencies) runs, element by element.
     states: Vec<(Group, Group, Vec<Group>)>,
     me: MeView,
+    arrays: Vec<ArrayDecl>,
 }
 
 /// One declaration being built (fluent): `b.input("q", Shape::Vector(6)).unit("rad").add()`.
 pub struct Decl<'b> {
     builder: &'b mut Builder,
+    base: String,
+    shape: Shape,
     names: Vec<String>,
     ty: VarType,
     causality: Causality,
@@ -234,6 +290,7 @@ impl Builder {
             default_tolerance: None,
             states: Vec::new(),
             me: MeView::default(),
+            arrays: Vec::new(),
         }
     }
 
@@ -280,6 +337,8 @@ impl Builder {
         };
         Decl {
             builder: self,
+            base: name.to_string(),
+            shape,
             names,
             ty: VarType::Real,
             causality,
@@ -336,6 +395,7 @@ impl Builder {
             example,
             default_tolerance: self.default_tolerance,
             me: self.me,
+            arrays: self.arrays,
         }
     }
 }
@@ -462,10 +522,14 @@ impl Decl<'_> {
                 initial_depends: initial_depends.clone(),
             });
         }
-        Group {
+        let len = b.vars.len() as u32 - first;
+        b.arrays.push(ArrayDecl {
+            name: self.base,
+            shape: self.shape,
             first,
-            len: b.vars.len() as u32 - first,
-        }
+            len,
+        });
+        Group { first, len }
     }
 }
 

@@ -1,0 +1,179 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="UR5e" instantiationToken="{e16bf571-69e6-8ee7-9a48-eef00d14ba00}" description="The whole UR5e in one block: forward-dynamics plant, TCP pose and a built-in momentum observer for collision detection" version="0.1.0" generationTool="ur10e_fmu 0.1.0" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="UR5e" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
+  <CoSimulation modelIdentifier="UR5e" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
+  <UnitDefinitions>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="Time" quantity="Time" unit="s"/>
+    <Float64Type name="Torque" quantity="Torque" unit="N.m"/>
+    <Float64Type name="Angle" quantity="Angle" unit="rad"/>
+    <Float64Type name="AngularVelocity" quantity="AngularVelocity" unit="rad/s"/>
+    <Float64Type name="Acceleration" quantity="Acceleration" unit="m/s2"/>
+    <Float64Type name="Mass" quantity="Mass" unit="kg"/>
+    <Float64Type name="Length" quantity="Length" unit="m"/>
+    <Float64Type name="RotationalDampingCoefficient" quantity="RotationalDampingCoefficient" unit="N.m.s/rad"/>
+    <Float64Type name="MomentOfInertia" quantity="MomentOfInertia" unit="kg.m2"/>
+    <Float64Type name="Dimensionless" quantity="Dimensionless" unit="1"/>
+    <Float64Type name="Rate" quantity="Rate" unit="1/s"/>
+    <Float64Type name="AngularAcceleration" quantity="AngularAcceleration" unit="rad/s2"/>
+    <Float64Type name="Energy" quantity="Energy" unit="J"/>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Model events: a collision detected or cleared, an IK target becoming unreachable or reachable again, entering or leaving a singular region."/>
+    <Category name="logStatusWarning" description="Calls that return fmi3Warning, and warnings about parameters (e.g. an unstable friction step)."/>
+    <Category name="logStatusDiscard" description="Steps that return fmi3Discard (diverged or refused), with the state rolled back."/>
+    <Category name="logStatusError" description="Calls that return fmi3Error: wrong state, unknown value reference, invalid value."/>
+    <Category name="logStatusFatal" description="Internal failures that return fmi3Fatal."/>
+    <Category name="logCalls" description="Every FMI function call with its main arguments."/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="5" tolerance="0.00000001" stepSize="0.001"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" declaredType="Time"/>
+    <Float64 name="tau" valueReference="1" description="Motor torques" causality="input" variability="continuous" declaredType="Torque" start="0 0 0 0 0 0">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="tau_ext" valueReference="7" description="External joint torques (a collision, a push)" causality="input" variability="continuous" declaredType="Torque" start="0 0 0 0 0 0">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="q0" valueReference="13" description="Initial joint angles" causality="parameter" variability="fixed" declaredType="Angle" min="-6.283185307179586" max="6.283185307179586" start="0 -1.5707963267948966 1.5707963267948966 -1.5707963267948966 -1.5707963267948966 0">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="qd0" valueReference="19" description="Initial joint velocities" causality="parameter" variability="fixed" declaredType="AngularVelocity" min="-100" max="100" start="0 0 0 0 0 0">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="gravity" valueReference="25" description="Gravity acceleration in the base frame" causality="parameter" variability="fixed" declaredType="Acceleration" min="-100" max="100" start="0 0 -9.81">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="payload.mass" valueReference="28" description="Point-mass payload at the flange" causality="parameter" variability="tunable" declaredType="Mass" min="0" max="100" start="0"/>
+    <Float64 name="payload.com" valueReference="29" description="Payload centre of mass in the flange frame" causality="parameter" variability="tunable" declaredType="Length" min="-2" max="2" start="0 0 0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="friction.viscous" valueReference="32" description="Viscous friction coefficient of each joint" causality="parameter" variability="fixed" declaredType="RotationalDampingCoefficient" min="0" max="1000" start="0 0 0 0 0 0">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="friction.coulomb" valueReference="38" description="Coulomb friction torque of each joint, smoothed by tanh(qd / friction.epsilon)" causality="parameter" variability="fixed" declaredType="Torque" min="0" max="1000" start="0 0 0 0 0 0">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="friction.epsilon" valueReference="44" description="Joint speed scale of the tanh-smoothed Coulomb friction" causality="parameter" variability="fixed" declaredType="AngularVelocity" min="0.000001" max="10" start="0.1"/>
+    <Float64 name="friction.offset" valueReference="45" description="Constant friction torque of each joint&apos;s drive, added to friction(qd) (a calibration fits it)" causality="parameter" variability="fixed" declaredType="Torque" min="-1000" max="1000" start="0 0 0 0 0 0">
+      <Dimension start="6"/>
+    </Float64>
+    <Int32 name="inertia_model" valueReference="51" description="0 = the UR5e link inertias of its parameter table (the only inertia model of this robot)" causality="parameter" variability="fixed" min="0" max="0" start="0"/>
+    <Float64 name="armature" valueReference="52" description="Reflected rotor inertia of each joint&apos;s drive, added to the diagonal of M (a calibration fits it)" causality="parameter" variability="fixed" declaredType="MomentOfInertia" min="0" max="100" start="0 0 0 0 0 0">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="step_max" valueReference="58" description="Largest integration substep (s): solver 0 never exceeds it, solver 1 splits a step h into ceil(h / step_max) equal RK4 substeps" causality="parameter" variability="fixed" declaredType="Time" min="0.000000001" max="1" start="0.001"/>
+    <Int32 name="solver" valueReference="59" description="Integration method: 0 = error-controlled Dormand-Prince 5(4) (default), 1 = fixed-step classic RK4" causality="parameter" variability="fixed" min="0" max="1" start="0"/>
+    <Float64 name="tolerance" valueReference="60" description="Relative tolerance of solver 0 when the master defines none in fmi2SetupExperiment (absolute: tolerance x 1 rad for angles, x 1 rad/s for speeds)" causality="parameter" variability="fixed" declaredType="Dimensionless" min="0.000000000001" max="0.01" start="0.00000001"/>
+    <Float64 name="tcp.x" valueReference="61" description="Tool offset position x in the flange frame" causality="parameter" variability="tunable" declaredType="Length" min="-2" max="2" start="0"/>
+    <Float64 name="tcp.y" valueReference="62" description="Tool offset position y in the flange frame" causality="parameter" variability="tunable" declaredType="Length" min="-2" max="2" start="0"/>
+    <Float64 name="tcp.z" valueReference="63" description="Tool offset position z in the flange frame" causality="parameter" variability="tunable" declaredType="Length" min="-2" max="2" start="0"/>
+    <Float64 name="tcp.rx" valueReference="64" description="Tool offset rotation vector component x in the flange frame" causality="parameter" variability="tunable" declaredType="Angle" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <Float64 name="tcp.ry" valueReference="65" description="Tool offset rotation vector component y in the flange frame" causality="parameter" variability="tunable" declaredType="Angle" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <Float64 name="tcp.rz" valueReference="66" description="Tool offset rotation vector component z in the flange frame" causality="parameter" variability="tunable" declaredType="Angle" min="-6.283185307179586" max="6.283185307179586" start="0"/>
+    <Float64 name="K" valueReference="67" description="Observer gains" causality="parameter" variability="fixed" declaredType="Rate" min="0" max="10000" start="50 50 50 50 50 50">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="threshold" valueReference="73" description="Detection thresholds on |r|" causality="parameter" variability="tunable" declaredType="Torque" min="0" max="10000" start="5 5 5 2 2 2">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="observer.period" valueReference="79" description="Sample period of the observer in Model Exchange: time events at startTime + k observer.period, where the discrete recursion advances one sample (unused in Co-Simulation, where the communication step is the sample)" causality="parameter" variability="fixed" declaredType="Time" min="0.000001" max="1" start="0.001"/>
+    <Float64 name="q" valueReference="80" description="Joint angles (no direct feedthrough)" causality="output" variability="continuous" declaredType="Angle">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="qd" valueReference="86" description="Joint velocities (no direct feedthrough)" causality="output" variability="continuous" declaredType="AngularVelocity" derivative="80">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="qdd" valueReference="92" description="Joint accelerations for the current state and inputs" causality="output" variability="continuous" declaredType="AngularAcceleration" derivative="86">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="energy" valueReference="98" description="Kinetic plus potential energy (potential zero at base height)" causality="output" variability="continuous" declaredType="Energy"/>
+    <Int32 name="solver_steps" valueReference="99" description="Integration substeps of the last communication step (solver 0: accepted plus rejected trials)" causality="output" variability="discrete"/>
+    <Float64 name="x" valueReference="100" description="TCP position x in the base frame" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="y" valueReference="101" description="TCP position y in the base frame" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="z" valueReference="102" description="TCP position z in the base frame" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="quat.w" valueReference="103" description="TCP orientation, canonical unit quaternion, scalar part (&gt;= 0)" causality="output" variability="continuous" declaredType="Dimensionless"/>
+    <Float64 name="quat.x" valueReference="104" description="TCP orientation, canonical unit quaternion, x" causality="output" variability="continuous" declaredType="Dimensionless"/>
+    <Float64 name="quat.y" valueReference="105" description="TCP orientation, canonical unit quaternion, y" causality="output" variability="continuous" declaredType="Dimensionless"/>
+    <Float64 name="quat.z" valueReference="106" description="TCP orientation, canonical unit quaternion, z" causality="output" variability="continuous" declaredType="Dimensionless"/>
+    <Float64 name="r" valueReference="107" description="Residual: estimate of the external joint torque" causality="output" variability="continuous" declaredType="Torque">
+      <Dimension start="6"/>
+    </Float64>
+    <Boolean name="collision" valueReference="113" description="True when some |r[i]| &gt; threshold[i]" causality="output" variability="discrete"/>
+    <Int32 name="collision_joint" valueReference="114" description="0 when no collision, else the highest joint whose residual is over its threshold (a lower bound on the link in contact)" causality="output" variability="discrete"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="80" dependencies=""/>
+    <Output valueReference="86" dependencies=""/>
+    <Output valueReference="92" dependencies="1 7"/>
+    <Output valueReference="98" dependencies=""/>
+    <Output valueReference="99" dependencies=""/>
+    <Output valueReference="100" dependencies=""/>
+    <Output valueReference="101" dependencies=""/>
+    <Output valueReference="102" dependencies=""/>
+    <Output valueReference="103" dependencies=""/>
+    <Output valueReference="104" dependencies=""/>
+    <Output valueReference="105" dependencies=""/>
+    <Output valueReference="106" dependencies=""/>
+    <Output valueReference="107" dependencies=""/>
+    <Output valueReference="113" dependencies=""/>
+    <Output valueReference="114" dependencies=""/>
+    <ContinuousStateDerivative valueReference="86" dependencies="86"/>
+    <ContinuousStateDerivative valueReference="92" dependencies="1 7 80 86"/>
+    <InitialUnknown valueReference="80" dependencies="13"/>
+    <InitialUnknown valueReference="86" dependencies="19"/>
+    <InitialUnknown valueReference="92" dependencies="1 7 13 19 25 28 29 32 38 44 45 51 52"/>
+    <InitialUnknown valueReference="98" dependencies="13 19 25 28 29 51 52"/>
+    <InitialUnknown valueReference="99" dependencies=""/>
+    <InitialUnknown valueReference="100" dependencies="13 61 62 63 64 65 66"/>
+    <InitialUnknown valueReference="101" dependencies="13 61 62 63 64 65 66"/>
+    <InitialUnknown valueReference="102" dependencies="13 61 62 63 64 65 66"/>
+    <InitialUnknown valueReference="103" dependencies="13 61 62 63 64 65 66"/>
+    <InitialUnknown valueReference="104" dependencies="13 61 62 63 64 65 66"/>
+    <InitialUnknown valueReference="105" dependencies="13 61 62 63 64 65 66"/>
+    <InitialUnknown valueReference="106" dependencies="13 61 62 63 64 65 66"/>
+    <InitialUnknown valueReference="107" dependencies=""/>
+    <InitialUnknown valueReference="113" dependencies=""/>
+    <InitialUnknown valueReference="114" dependencies=""/>
+  </ModelStructure>
+</fmiModelDescription>
