@@ -1,7 +1,8 @@
 //! Build script: the link of the FMU library for each platform.
 //!
 //! - Linux (native or zig): a linker version script, so the `.so` exports exactly the `fmi2*`
-//!   functions of the FMI 2.0 API (Co-Simulation and Model Exchange) and nothing of Rust's or its crates'.
+//!   functions of the FMI 2.0 API (Co-Simulation and Model Exchange) and nothing of Rust's or its crates'
+//!   (with the feature `fmi3`: exactly the `fmi3*` functions of FMI 3.0).
 //! - Windows (mingw-w64): rustc's windows-gnu cdylib exports only the `#[no_mangle]` functions
 //!   already; the linker is told not to stamp the build time into the PE header and to leave out
 //!   the COFF symbol table, and it reads mingw-w64's import libraries through a link inside the
@@ -60,12 +61,95 @@ const FMI2_FUNCTIONS: &[&str] = &[
     "fmi2GetNominalsOfContinuousStates",
 ];
 
+/// Every function of fmi3Functions.h (FMI 3.0), in the header's order: the exports of the
+/// library built with the feature `fmi3`.
+const FMI3_FUNCTIONS: &[&str] = &[
+    "fmi3GetVersion",
+    "fmi3SetDebugLogging",
+    "fmi3InstantiateModelExchange",
+    "fmi3InstantiateCoSimulation",
+    "fmi3InstantiateScheduledExecution",
+    "fmi3FreeInstance",
+    "fmi3EnterInitializationMode",
+    "fmi3ExitInitializationMode",
+    "fmi3EnterEventMode",
+    "fmi3Terminate",
+    "fmi3Reset",
+    "fmi3GetFloat32",
+    "fmi3GetFloat64",
+    "fmi3GetInt8",
+    "fmi3GetUInt8",
+    "fmi3GetInt16",
+    "fmi3GetUInt16",
+    "fmi3GetInt32",
+    "fmi3GetUInt32",
+    "fmi3GetInt64",
+    "fmi3GetUInt64",
+    "fmi3GetBoolean",
+    "fmi3GetString",
+    "fmi3GetBinary",
+    "fmi3GetClock",
+    "fmi3SetFloat32",
+    "fmi3SetFloat64",
+    "fmi3SetInt8",
+    "fmi3SetUInt8",
+    "fmi3SetInt16",
+    "fmi3SetUInt16",
+    "fmi3SetInt32",
+    "fmi3SetUInt32",
+    "fmi3SetInt64",
+    "fmi3SetUInt64",
+    "fmi3SetBoolean",
+    "fmi3SetString",
+    "fmi3SetBinary",
+    "fmi3SetClock",
+    "fmi3GetNumberOfVariableDependencies",
+    "fmi3GetVariableDependencies",
+    "fmi3GetFMUState",
+    "fmi3SetFMUState",
+    "fmi3FreeFMUState",
+    "fmi3SerializedFMUStateSize",
+    "fmi3SerializeFMUState",
+    "fmi3DeserializeFMUState",
+    "fmi3GetDirectionalDerivative",
+    "fmi3GetAdjointDerivative",
+    "fmi3EnterConfigurationMode",
+    "fmi3ExitConfigurationMode",
+    "fmi3GetIntervalDecimal",
+    "fmi3GetIntervalFraction",
+    "fmi3GetShiftDecimal",
+    "fmi3GetShiftFraction",
+    "fmi3SetIntervalDecimal",
+    "fmi3SetIntervalFraction",
+    "fmi3SetShiftDecimal",
+    "fmi3SetShiftFraction",
+    "fmi3EvaluateDiscreteStates",
+    "fmi3UpdateDiscreteStates",
+    "fmi3EnterContinuousTimeMode",
+    "fmi3CompletedIntegratorStep",
+    "fmi3SetTime",
+    "fmi3SetContinuousStates",
+    "fmi3GetContinuousStateDerivatives",
+    "fmi3GetEventIndicators",
+    "fmi3GetContinuousStates",
+    "fmi3GetNominalsOfContinuousStates",
+    "fmi3GetNumberOfEventIndicators",
+    "fmi3GetNumberOfContinuousStates",
+    "fmi3EnterStepMode",
+    "fmi3GetOutputDerivatives",
+    "fmi3DoStep",
+    "fmi3ActivateModelPartition",
+];
+
 fn main() {
     let out = std::env::var("OUT_DIR").expect("cargo sets OUT_DIR");
-    let path = std::path::Path::new(&out).join("fmi2.version");
+    // The feature `fmi3` makes the FMI 3.0 library: its version script lists the fmi3 functions.
+    let fmi3 = std::env::var_os("CARGO_FEATURE_FMI3").is_some();
+    let exports = if fmi3 { FMI3_FUNCTIONS } else { FMI2_FUNCTIONS };
+    let path = std::path::Path::new(&out).join(if fmi3 { "fmi3.version" } else { "fmi2.version" });
     let mut f = std::fs::File::create(&path).expect("write the version script");
     writeln!(f, "{{\n  global:").unwrap();
-    for name in FMI2_FUNCTIONS {
+    for name in exports {
         writeln!(f, "    {name};").unwrap();
     }
     writeln!(f, "  local: *;\n}};").unwrap();
@@ -73,6 +157,11 @@ fn main() {
     std::fs::write(
         std::path::Path::new(&out).join("fmi2_functions.txt"),
         FMI2_FUNCTIONS.join("\n"),
+    )
+    .unwrap();
+    std::fs::write(
+        std::path::Path::new(&out).join("fmi3_functions.txt"),
+        FMI3_FUNCTIONS.join("\n"),
     )
     .unwrap();
     match std::env::var("CARGO_CFG_TARGET_OS").as_deref() {

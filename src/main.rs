@@ -1,4 +1,4 @@
-//! `cargo run --release`: build every FMU into `fmu/`, write each modelDescription.xml into
+//! `cargo run --release`: build every FMU into `fmu/` (FMI 2.0) and `fmu/fmi3/` (FMI 3.0), write each modelDescription.xml into
 //! `modelDescription/` and the variable tables into `docs/interface.md` (both kept under version
 //! control, so interface changes show in review). Every
 //! `.fmu` carries `binaries/linux64/<id>.so` (glibc 2.17 or newer) and
@@ -154,8 +154,48 @@ fn build_fmus(root: &Path, strict: bool) -> Result<(), String> {
             guid::interface_guid(info)
         );
     }
+    build_fmi3_fmus(root, release, strict, &mut missing)?;
     for m in &missing {
         eprintln!("build-fmus: warning: {m}");
+    }
+    Ok(())
+}
+
+/// The FMI 3.0 archives: `fmu/fmi3/<modelIdentifier>.fmu`, one per model, each with the FMI
+/// 3.0 library of every platform built ([`targets::build_fmi3`]).
+fn build_fmi3_fmus(
+    root: &Path,
+    release: bool,
+    strict: bool,
+    missing: &mut Vec<String>,
+) -> Result<(), String> {
+    let built = targets::build_fmi3(root, release, strict, missing)?;
+    let bytes: Vec<(&str, Vec<u8>)> = built
+        .iter()
+        .map(|b| {
+            Ok((
+                b.platform,
+                std::fs::read(&b.path).map_err(|e| e.to_string())?,
+            ))
+        })
+        .collect::<Result<_, String>>()?;
+    let binaries: Vec<archive::Binary> = bytes
+        .iter()
+        .map(|(platform, library)| archive::Binary { platform, library })
+        .collect();
+    let out = root.join("fmu").join("fmi3");
+    std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
+    let platforms: Vec<&str> = binaries.iter().map(|b| b.platform).collect();
+    for info in all_infos() {
+        let fmu = archive::fmu3_bytes(info, &binaries).map_err(|e| e.to_string())?;
+        let path = out.join(format!("{}.fmu", info.identifier));
+        std::fs::write(&path, fmu).map_err(|e| format!("{}: {e}", path.display()))?;
+        println!(
+            "wrote {} (FMI 3.0; {}; {})",
+            path.display(),
+            platforms.join(", "),
+            guid::instantiation_token(info)
+        );
     }
     Ok(())
 }

@@ -23,7 +23,8 @@ pub const INSTALL: &str = "bash toolchains/install.sh";
 
 /// A library built for one FMI platform.
 pub struct Built {
-    /// The FMI 2.0 platform folder name: `linux64`, `win64`.
+    /// The platform folder name: FMI 2.0's `linux64`, `win64`; FMI 3.0's platform tuples
+    /// `x86_64-linux`, `x86_64-windows` ([`build_fmi3`]).
     pub platform: &'static str,
     pub path: PathBuf,
     /// Something the user should know about this build (a fallback), if any.
@@ -317,4 +318,53 @@ pub fn build_win64(root: &Path, opts: &Options) -> Result<Result<Built, String>,
             .join("ur10e_fmu.dll"),
         note: None,
     }))
+}
+
+/// The FMI 3.0 libraries (the crate with the feature `fmi3`: it exports exactly the fmi3
+/// functions), one [`Built`] per FMI 3.0 platform tuple: `x86_64-linux` (the zig build for
+/// glibc 2.17, as linux64) and `x86_64-windows` (as win64, where its toolchain is installed). They
+/// are built in target folders of their own (`<target>/fmi3`, `<target>/fmi3-win64`), so the
+/// FMI 2.0 libraries in `<target>/` and `<target>/win64` are never overwritten by them and
+/// neither build relinks the other's. What is left out goes into `missing` (an error instead
+/// when `strict`), as for FMI 2.0.
+///
+/// A further platform is one more build here that pushes its `Built` with its tuple as
+/// `platform` (e.g. `aarch64-linux`); the archive's folder follows from it.
+pub fn build_fmi3(
+    root: &Path,
+    release: bool,
+    strict: bool,
+    missing: &mut Vec<String>,
+) -> Result<Vec<Built>, String> {
+    let mut built = Vec::new();
+    let linux = Options {
+        release,
+        features: &["fmi3"],
+        target_subdir: "fmi3",
+    };
+    let mut lib = build_linux64(root, &linux, strict)?;
+    if let Some(note) = &lib.note {
+        missing.push(format!("FMI 3.0 {note}"));
+    }
+    lib.platform = "x86_64-linux";
+    built.push(lib);
+    let win = Options {
+        release,
+        features: &["fmi3"],
+        target_subdir: "fmi3-win64",
+    };
+    match build_win64(root, &win)? {
+        Ok(mut lib) => {
+            lib.platform = "x86_64-windows";
+            built.push(lib);
+        }
+        Err(why) if strict => return Err(why),
+        Err(why) => missing.push(format!("FMI 3.0 {why}")),
+    }
+    for b in &built {
+        if !b.path.is_file() {
+            return Err(format!("{} is missing after its build", b.path.display()));
+        }
+    }
+    Ok(built)
 }

@@ -1,7 +1,7 @@
 //! The `.fmu` archive: a zip with fixed timestamps, permissions and order, so the same sources
 //! and toolchains give a byte-identical file.
 
-use super::{docs, xml};
+use super::{docs, xml, xml3};
 use crate::models::variables::ModelInfo;
 use std::io::{Cursor, Write};
 use zip::write::SimpleFileOptions;
@@ -27,9 +27,43 @@ pub fn library_entry(platform: &str, id: &str) -> String {
     format!("binaries/{platform}/{id}.{ext}")
 }
 
+/// Where FMI 3.0 (section 2.5.1.1) puts the library of model `id` for the platform tuple
+/// `platform` (`x86_64-linux`, `x86_64-windows`, `aarch64-linux`, ...).
+pub fn library_entry3(platform: &str, id: &str) -> String {
+    let ext = if platform.ends_with("-windows") {
+        "dll"
+    } else if platform.ends_with("-darwin") {
+        "dylib"
+    } else {
+        "so"
+    };
+    format!("binaries/{platform}/{id}.{ext}")
+}
+
 /// The archive bytes for `info` with one library per platform. The libraries are written in the
 /// order of their platform names, whatever order `binaries` has.
 pub fn fmu_bytes(info: &ModelInfo, binaries: &[Binary]) -> zip::result::ZipResult<Vec<u8>> {
+    archive_bytes(xml::model_description(info), info, binaries, library_entry)
+}
+
+/// The FMI 3.0 archive of `info` (`fmu/fmi3/`): its FMI 3.0 modelDescription.xml, the FMI 3.0
+/// libraries under the platform tuples' folders, the same documentation; as deterministic as
+/// [`fmu_bytes`].
+pub fn fmu3_bytes(info: &ModelInfo, binaries: &[Binary]) -> zip::result::ZipResult<Vec<u8>> {
+    archive_bytes(
+        xml3::model_description(info),
+        info,
+        binaries,
+        library_entry3,
+    )
+}
+
+fn archive_bytes(
+    model_description: String,
+    info: &ModelInfo,
+    binaries: &[Binary],
+    entry: fn(&str, &str) -> String,
+) -> zip::result::ZipResult<Vec<u8>> {
     let mut zip = ZipWriter::new(Cursor::new(Vec::new()));
     let file = SimpleFileOptions::default()
         .compression_method(CompressionMethod::Deflated)
@@ -39,12 +73,12 @@ pub fn fmu_bytes(info: &ModelInfo, binaries: &[Binary]) -> zip::result::ZipResul
     libraries.sort_by(|a, b| a.platform.cmp(b.platform));
     let mut entries: Vec<(String, Vec<u8>, u32)> = vec![(
         "modelDescription.xml".into(),
-        xml::model_description(info).into_bytes(),
+        model_description.into_bytes(),
         0o644,
     )];
     for b in libraries {
         entries.push((
-            library_entry(b.platform, info.identifier),
+            entry(b.platform, info.identifier),
             b.library.to_vec(),
             0o755,
         ));

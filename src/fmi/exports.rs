@@ -2,6 +2,10 @@
 //! written once for every model (an instance is of one interface for its life; a function of the
 //! other interface is refused by its state machine table).
 //!
+//! Built with the feature `fmi3`, the library is an FMI 3.0 one: these functions are then not
+//! exported (no `#[no_mangle]`; [`super::exports3`] has the `fmi3*` entry points, over the same
+//! instances, handles and helpers).
+//!
 //! Each entry point checks its pointers, finds the instance, and runs inside a panic fence: no
 //! panic ever crosses the C ABI (it becomes fmi2Fatal with a log line, and the instance enters
 //! the fatal state). A panic hook installed once keeps the default hook quiet for panics inside
@@ -28,13 +32,13 @@ use fmi2Status::{fmi2Discard as DISCARD, fmi2Error as ERROR, fmi2Fatal as FATAL,
 /// get or set call has lied about `nvr`: the call is refused before the arrays are touched.
 pub const MAX_NVR_FACTOR: usize = 16;
 
-struct Component {
-    slave: Box<dyn Slave>,
+pub(super) struct Component {
+    pub(super) slave: Box<dyn Slave>,
 }
 
 /// An FMU state: the serialized bytes. Owned by the instance that made it (see [`handles`]).
-struct FmuState {
-    bytes: Vec<u8>,
+pub(super) struct FmuState {
+    pub(super) bytes: Vec<u8>,
 }
 
 thread_local! {
@@ -58,7 +62,7 @@ fn install_panic_hook() {
 }
 
 /// Run `f` inside the panic fence; `Err` carries the panic message.
-fn fenced<R>(f: impl FnOnce() -> R) -> Result<R, String> {
+pub(super) fn fenced<R>(f: impl FnOnce() -> R) -> Result<R, String> {
     install_panic_hook();
     let was = IN_FMU.with(|x| x.replace(true));
     let r = catch_unwind(AssertUnwindSafe(f));
@@ -71,7 +75,7 @@ fn fenced<R>(f: impl FnOnce() -> R) -> Result<R, String> {
 }
 
 /// The instance behind `c`, if `c` is a live component (never dereferenced otherwise).
-unsafe fn component<'a>(c: fmi2Component) -> Option<&'a mut Component> {
+pub(super) unsafe fn component<'a>(c: fmi2Component) -> Option<&'a mut Component> {
     if handles::is_component(c as usize) {
         (c as *mut Component).as_mut()
     } else {
@@ -80,7 +84,7 @@ unsafe fn component<'a>(c: fmi2Component) -> Option<&'a mut Component> {
 }
 
 /// Run an operation on the instance behind `c`.
-unsafe fn with(
+pub(super) unsafe fn with(
     c: fmi2Component,
     function: &str,
     f: impl FnOnce(&mut dyn Slave) -> fmi2Status,
@@ -109,7 +113,7 @@ unsafe fn with(
 }
 
 /// A C array as a slice; `None` for a NULL pointer with a nonzero length.
-unsafe fn slice<'a, T>(p: *const T, n: size_t) -> Option<&'a [T]> {
+pub(super) unsafe fn slice<'a, T>(p: *const T, n: size_t) -> Option<&'a [T]> {
     if n == 0 {
         Some(&[])
     } else if p.is_null() {
@@ -119,7 +123,7 @@ unsafe fn slice<'a, T>(p: *const T, n: size_t) -> Option<&'a [T]> {
     }
 }
 
-unsafe fn slice_mut<'a, T>(p: *mut T, n: size_t) -> Option<&'a mut [T]> {
+pub(super) unsafe fn slice_mut<'a, T>(p: *mut T, n: size_t) -> Option<&'a mut [T]> {
     if n == 0 {
         Some(&mut [])
     } else if p.is_null() {
@@ -129,7 +133,7 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: size_t) -> Option<&'a mut [T]> {
     }
 }
 
-fn null_argument(s: &mut dyn Slave, function: &str, what: &str) -> fmi2Status {
+pub(super) fn null_argument(s: &mut dyn Slave, function: &str, what: &str) -> fmi2Status {
     s.fail(&format!("{function}: the argument {what} is NULL."))
 }
 
@@ -151,17 +155,17 @@ fn plausible_count(
     Ok(())
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
     c"default".as_ptr()
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub extern "C" fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
 }
 
-unsafe fn c_str<'a>(p: fmi2String) -> Option<&'a str> {
+pub(super) unsafe fn c_str<'a>(p: fmi2String) -> Option<&'a str> {
     if p.is_null() {
         None
     } else {
@@ -169,7 +173,7 @@ unsafe fn c_str<'a>(p: fmi2String) -> Option<&'a str> {
     }
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2Instantiate(
     instanceName: fmi2String,
     fmuType: libc::c_int,
@@ -217,7 +221,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     .unwrap_or(ptr::null_mut())
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     let _ = fenced(|| {
         if component(c).is_some() {
@@ -231,7 +235,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     });
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2SetDebugLogging(
     c: fmi2Component,
     loggingOn: fmi2Boolean,
@@ -265,7 +269,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     })
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2SetupExperiment(
     c: fmi2Component,
     toleranceDefined: fmi2Boolean,
@@ -283,31 +287,31 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     })
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
     with(c, "fmi2EnterInitializationMode", |s| {
         s.enter_initialization()
     })
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
     with(c, "fmi2ExitInitializationMode", |s| s.exit_initialization())
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
     with(c, "fmi2Terminate", |s| s.terminate())
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
     with(c, "fmi2Reset", |s| s.reset())
 }
 
 macro_rules! getter {
     ($name:ident, $t:ty, $variant:ident) => {
-        #[no_mangle]
+        #[cfg_attr(not(feature = "fmi3"), no_mangle)]
         pub unsafe extern "C" fn $name(
             c: fmi2Component,
             vr: *const fmi2ValueReference,
@@ -333,7 +337,7 @@ macro_rules! getter {
 
 macro_rules! setter {
     ($name:ident, $t:ty, $variant:ident) => {
-        #[no_mangle]
+        #[cfg_attr(not(feature = "fmi3"), no_mangle)]
         pub unsafe extern "C" fn $name(
             c: fmi2Component,
             vr: *const fmi2ValueReference,
@@ -364,7 +368,7 @@ setter!(fmi2SetReal, fmi2Real, Real);
 setter!(fmi2SetInteger, fmi2Integer, Integer);
 setter!(fmi2SetBoolean, fmi2Boolean, Boolean);
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2GetString(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -382,7 +386,7 @@ pub unsafe extern "C" fn fmi2GetString(
     })
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2SetString(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -404,7 +408,7 @@ pub unsafe extern "C" fn fmi2SetString(
 /// state is overwritten), or into a new one owned by the instance `c`. A non-NULL `*state` that
 /// is not a live state (stale, or garbage from an uninitialised variable) is not read: a new
 /// state replaces it.
-unsafe fn store_state(c: fmi2Component, state: *mut fmi2FMUstate, bytes: Vec<u8>) {
+pub(super) unsafe fn store_state(c: fmi2Component, state: *mut fmi2FMUstate, bytes: Vec<u8>) {
     match state_box(*state) {
         Some(existing) => existing.bytes = bytes,
         None => {
@@ -416,7 +420,7 @@ unsafe fn store_state(c: fmi2Component, state: *mut fmi2FMUstate, bytes: Vec<u8>
 }
 
 /// The state behind `p`, if `p` is a live FMU state (never dereferenced otherwise).
-unsafe fn state_box<'a>(p: fmi2FMUstate) -> Option<&'a mut FmuState> {
+pub(super) unsafe fn state_box<'a>(p: fmi2FMUstate) -> Option<&'a mut FmuState> {
     if handles::is_state(p as usize) {
         (p as *mut FmuState).as_mut()
     } else {
@@ -424,9 +428,9 @@ unsafe fn state_box<'a>(p: fmi2FMUstate) -> Option<&'a mut FmuState> {
     }
 }
 
-const NOT_A_STATE: &str = "is NULL, or not a live FMU state of these FMUs (never made by fmi2GetFMUstate or fmi2DeSerializeFMUstate, already freed, or freed with its instance)";
+pub(super) const NOT_A_STATE: &str = "is NULL, or not a live FMU state of these FMUs (never made by fmi2GetFMUstate or fmi2DeSerializeFMUstate, already freed, or freed with its instance)";
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     with(c, "fmi2GetFMUstate", |s| {
         if state.is_null() {
@@ -441,7 +445,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUst
     })
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     with(c, "fmi2SetFMUstate", |s| match state_box(state) {
         Some(st) => s.restore_state("fmi2SetFMUstate", &st.bytes),
@@ -452,7 +456,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) 
 /// FMI 2.0 (2.1.8): "If a null pointer is provided, the call is ignored": both a NULL `state`
 /// and a pointer to a NULL state return fmi2OK and change nothing. A live state is freed (by
 /// whichever instance of these FMUs it belongs to) and `*state` set to NULL.
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2FreeFMUstate(
     c: fmi2Component,
     state: *mut fmi2FMUstate,
@@ -471,7 +475,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     })
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     c: fmi2Component,
     state: fmi2FMUstate,
@@ -491,7 +495,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     })
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2SerializeFMUstate(
     c: fmi2Component,
     state: fmi2FMUstate,
@@ -519,7 +523,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     })
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     c: fmi2Component,
     bytes: *const fmi2Byte,
@@ -549,7 +553,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     })
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
     _vUnknown_ref: *const fmi2ValueReference,
@@ -564,7 +568,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     })
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
@@ -577,7 +581,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     })
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
@@ -590,7 +594,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     })
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2DoStep(
     c: fmi2Component,
     currentCommunicationPoint: fmi2Real,
@@ -602,7 +606,7 @@ pub unsafe extern "C" fn fmi2DoStep(
     })
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
     with(c, "fmi2CancelStep", |s| {
         s.fail("fmi2CancelStep: no step is in progress (this FMU never returns fmi2Pending).")
@@ -619,7 +623,7 @@ unsafe fn no_status(c: fmi2Component, function: &str, out_is_null: bool) -> fmi2
     })
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2GetStatus(
     c: fmi2Component,
     _kind: fmi2StatusKind,
@@ -628,7 +632,7 @@ pub unsafe extern "C" fn fmi2GetStatus(
     no_status(c, "fmi2GetStatus", value.is_null())
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2GetIntegerStatus(
     c: fmi2Component,
     _kind: fmi2StatusKind,
@@ -637,7 +641,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     no_status(c, "fmi2GetIntegerStatus", value.is_null())
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2GetStringStatus(
     c: fmi2Component,
     _kind: fmi2StatusKind,
@@ -646,7 +650,7 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     no_status(c, "fmi2GetStringStatus", value.is_null())
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2GetRealStatus(
     c: fmi2Component,
     kind: fmi2StatusKind,
@@ -664,7 +668,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     })
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2GetBooleanStatus(
     c: fmi2Component,
     kind: fmi2StatusKind,
@@ -721,12 +725,12 @@ fn no_indicators(_: &dyn Slave) -> usize {
     0
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
     with(c, "fmi2EnterEventMode", |s| s.enter_event_mode())
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2NewDiscreteStates(
     c: fmi2Component,
     eventInfo: *mut fmi2EventInfo,
@@ -754,14 +758,14 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(
     })
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
     with(c, "fmi2EnterContinuousTimeMode", |s| {
         s.enter_continuous_time_mode()
     })
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
     c: fmi2Component,
     _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
@@ -788,12 +792,12 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
     })
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
     with(c, "fmi2SetTime", |s| s.set_time(time))
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2SetContinuousStates(
     c: fmi2Component,
     x: *const fmi2Real,
@@ -811,7 +815,7 @@ pub unsafe extern "C" fn fmi2SetContinuousStates(
     )
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2GetDerivatives(
     c: fmi2Component,
     derivatives: *mut fmi2Real,
@@ -829,7 +833,7 @@ pub unsafe extern "C" fn fmi2GetDerivatives(
     )
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2GetEventIndicators(
     c: fmi2Component,
     eventIndicators: *mut fmi2Real,
@@ -847,7 +851,7 @@ pub unsafe extern "C" fn fmi2GetEventIndicators(
     )
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2GetContinuousStates(
     c: fmi2Component,
     x: *mut fmi2Real,
@@ -865,7 +869,7 @@ pub unsafe extern "C" fn fmi2GetContinuousStates(
     )
 }
 
-#[no_mangle]
+#[cfg_attr(not(feature = "fmi3"), no_mangle)]
 pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
     c: fmi2Component,
     x_nominal: *mut fmi2Real,

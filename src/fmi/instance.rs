@@ -78,6 +78,15 @@ impl Phase {
     }
 }
 
+/// The standard whose C functions drive an instance: its state machine tables and, for FMI 3.0,
+/// its error rule (an fmi3Error leaves the instance in the terminated state, FMI 3.0 section
+/// 2.3.1) and its modes (Co-Simulation's event mode; no step-failed state).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Standard {
+    Fmi2,
+    Fmi3,
+}
+
 /// The interface an instance was instantiated for (`fmuType` of fmi2Instantiate).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Interface {
@@ -112,6 +121,8 @@ pub enum Call {
     GetContinuousStates,
     GetDerivatives,
     GetNominalsOfContinuousStates,
+    /// fmi3EnterStepMode (FMI 3.0 Co-Simulation).
+    EnterStepMode,
 }
 
 impl Interface {
@@ -185,6 +196,67 @@ impl Interface {
                 Error,
             ],
             _ => &[],
+        }
+    }
+
+    /// The FMI 3.0 state machine tables (sections 2.3, 3.2 and 4.2 of FMI 3.0): the states in
+    /// which `call` is allowed; `StepComplete` is FMI 3.0's step mode. Error is no state of FMI
+    /// 3.0 (an fmi3Error leads to terminated), and a step is never failed.
+    pub fn allowed3(self, call: Call) -> &'static [Phase] {
+        use Call::*;
+        use Interface::{CoSimulation as CS, ModelExchange as ME};
+        use Phase::*;
+        match (self, call) {
+            (_, SetupExperiment | EnterInitializationMode) => &[Instantiated],
+            (_, ExitInitializationMode) => &[InitializationMode],
+            (CS, Terminate) => &[EventMode, StepComplete],
+            (CS, Get) => &[InitializationMode, EventMode, StepComplete, Terminated],
+            (CS, SetReal | SetDiscrete) => {
+                &[Instantiated, InitializationMode, EventMode, StepComplete]
+            }
+            (CS, GetFmuState) => &[
+                Instantiated,
+                InitializationMode,
+                EventMode,
+                StepComplete,
+                Terminated,
+            ],
+            (CS, DoStep | EnterEventMode) => &[StepComplete],
+            (CS, NewDiscreteStates | EnterStepMode) => &[EventMode],
+            (ME, Terminate | SetTime) => &[EventMode, ContinuousTimeMode],
+            (ME, EnterEventMode | CompletedIntegratorStep | SetContinuousStates) => {
+                &[ContinuousTimeMode]
+            }
+            (ME, Get | GetContinuousStates | GetDerivatives | GetNominalsOfContinuousStates) => &[
+                InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
+                Terminated,
+            ],
+            (ME, SetReal) => &[
+                Instantiated,
+                InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
+            ],
+            (ME, SetDiscrete) => &[Instantiated, InitializationMode, EventMode],
+            (ME, GetFmuState) => &[
+                Instantiated,
+                InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
+                Terminated,
+            ],
+            (ME, NewDiscreteStates | EnterContinuousTimeMode) => &[EventMode],
+            _ => &[],
+        }
+    }
+
+    /// The table of `standard` (see [`Interface::allowed`], [`Interface::allowed3`]).
+    pub fn allowed_in(self, standard: Standard, call: Call) -> &'static [Phase] {
+        match standard {
+            Standard::Fmi2 => self.allowed(call),
+            Standard::Fmi3 => self.allowed3(call),
         }
     }
 
@@ -312,6 +384,13 @@ pub trait Slave {
     fn enter_continuous_time_mode(&mut self) -> fmi2Status;
     /// `(status, enterEventMode, terminateSimulation)`.
     fn completed_integrator_step(&mut self) -> (fmi2Status, bool, bool);
+
+    /// The declarations of the model.
+    fn info(&self) -> &'static ModelInfo;
+    /// The current time (FMI 3.0's `time` variable).
+    fn time(&self) -> f64;
+    /// fmi3EnterStepMode: from Co-Simulation's event mode to step mode.
+    fn enter_step_mode(&mut self) -> fmi2Status;
 }
 
 /// The tolerance on a communication point or on the stop time at time `t` (INTERFACE.md).
@@ -384,6 +463,9 @@ pub struct Instance<M: Model> {
     counts: [usize; 3],
     log: Logger,
     interface: Interface,
+    standard: Standard,
+    /// FMI 3.0 Co-Simulation: the importer uses event mode (`eventModeUsed`).
+    event_mode_used: bool,
     phase: Phase,
     start_time: f64,
     stop_time: Option<f64>,
@@ -424,6 +506,17 @@ fn check_value(v: &VarDecl, x: f64) -> Result<(), String> {
 
 impl<M: Model> Instance<M> {
     pub fn new(log: Logger, interface: Interface) -> Self {
+        Self::new_for(log, interface, Standard::Fmi2, false)
+    }
+
+    /// An instance driven by the C functions of `standard` (FMI 3.0 Co-Simulation: with
+    /// `event_mode_used`, initialization ends in event mode).
+    pub fn new_for(
+        log: Logger,
+        interface: Interface,
+        standard: Standard,
+        event_mode_used: bool,
+    ) -> Self {
         let info = M::info();
         let values = Values(info.start_values());
         let model = Self::new_model(interface, &values);
@@ -433,11 +526,16 @@ impl<M: Model> Instance<M> {
         }
         Instance {
             info,
-            guid: super::registry::guid_of(info),
+            guid: match standard {
+                Standard::Fmi2 => super::registry::guid_of(info),
+                Standard::Fmi3 => super::registry::token_of(info),
+            },
             access: info.variables.iter().map(Access::of).collect(),
             counts,
             log,
             interface,
+            standard,
+            event_mode_used,
             phase: Phase::Instantiated,
             start_time: 0.0,
             stop_time: None,
@@ -461,7 +559,7 @@ impl<M: Model> Instance<M> {
     }
 
     fn in_phase(&mut self, function: &str, call: Call) -> Result<(), fmi2Status> {
-        let allowed = self.interface.allowed(call);
+        let allowed = self.interface.allowed_in(self.standard, call);
         if allowed.is_empty() {
             let msg = format!(
                 "{function} is a {} function; this instance was instantiated for {}.",
@@ -549,7 +647,13 @@ impl<M: Model> Instance<M> {
                 format!("its flags {:#x} are unknown", snap.flags)
             });
         }
-        if !interface.allowed(Call::GetFmuState).contains(&phase) {
+        if !interface
+            .allowed_in(self.standard, Call::GetFmuState)
+            .contains(&phase)
+            || (phase == Phase::EventMode
+                && interface == Interface::CoSimulation
+                && !self.event_mode_used)
+        {
             return Err(format!(
                 "its phase, {}, is no state of a {} instance",
                 phase.name(),
@@ -666,7 +770,12 @@ impl<M: Model> Slave for Instance<M> {
     fn fail(&mut self, message: &str) -> fmi2Status {
         self.log.error(message);
         if self.phase != Phase::Fatal {
-            self.phase = Phase::Error;
+            self.phase = match self.standard {
+                Standard::Fmi2 => Phase::Error,
+                // FMI 3.0, 2.3.1: an fmi3Error leaves the instance terminated (values may be
+                // read, an FMU state restored, the instance reset or freed).
+                Standard::Fmi3 => Phase::Terminated,
+            };
         }
         ERROR
     }
@@ -737,6 +846,7 @@ impl<M: Model> Slave for Instance<M> {
         self.last_successful_time = self.start_time;
         self.events = 0;
         self.phase = match self.interface {
+            Interface::CoSimulation if self.event_mode_used => Phase::EventMode,
             Interface::CoSimulation => Phase::StepComplete,
             // The initial event: the master calls fmi2NewDiscreteStates at startTime.
             Interface::ModelExchange => Phase::EventMode,
@@ -951,7 +1061,10 @@ impl<M: Model> Slave for Instance<M> {
                 self.log.discard(&format!(
                     "fmi2DoStep: the step from t = {t} s of {h} s was not taken: {why}; the state is rolled back to t = {t} s (retry with fmi2SetFMUstate and a shorter step)."
                 ));
-                self.phase = Phase::StepFailed;
+                // FMI 3.0 has no step-failed state: the FMU stays in step mode at t.
+                if self.standard == Standard::Fmi2 {
+                    self.phase = Phase::StepFailed;
+                }
                 DISCARD
             }
         }
@@ -1085,6 +1198,9 @@ impl<M: Model> Slave for Instance<M> {
         if let Err(s) = self.in_phase("fmi2EnterEventMode", Call::EnterEventMode) {
             return s;
         }
+        if self.interface == Interface::CoSimulation && !self.event_mode_used {
+            return self.fail("fmi3EnterEventMode: this Co-Simulation instance was instantiated with eventModeUsed = false.");
+        }
         self.phase = Phase::EventMode;
         OK
     }
@@ -1117,7 +1233,13 @@ impl<M: Model> Slave for Instance<M> {
         }
         self.refresh();
         let t = self.time;
-        if let Some(period_vr) = self.info.me.sample_period {
+        // Co-Simulation's event mode (FMI 3.0): the models' memory is committed at
+        // communication points, so an event there changes no discrete state.
+        let period = match self.interface {
+            Interface::ModelExchange => self.info.me.sample_period,
+            Interface::CoSimulation => None,
+        };
+        if let Some(period_vr) = period {
             let h = self.values.get(period_vr);
             let due = self.start_time + self.events as f64 * h;
             if t >= due - time_tolerance(due) {
@@ -1145,8 +1267,26 @@ impl<M: Model> Slave for Instance<M> {
             }
             info.next_event_time = Some(self.start_time + self.events as f64 * h);
         }
-        self.model.commit(&self.values);
+        if self.interface == Interface::ModelExchange {
+            self.model.commit(&self.values);
+        }
         (OK, info)
+    }
+
+    fn info(&self) -> &'static ModelInfo {
+        self.info
+    }
+
+    fn time(&self) -> f64 {
+        self.time
+    }
+
+    fn enter_step_mode(&mut self) -> fmi2Status {
+        if let Err(s) = self.in_phase("fmi3EnterStepMode", Call::EnterStepMode) {
+            return s;
+        }
+        self.phase = Phase::StepComplete;
+        OK
     }
 }
 

@@ -4,14 +4,61 @@
 //! message as its argument, so a `%` in a message can never be read as a conversion.
 
 use super::ffi::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
+use super::ffi3::fmi3LogMessageCallback;
 use crate::models::variables::LOG_CATEGORIES;
 use crate::models::Log;
 use std::ffi::CString;
 
 const FORMAT: &[u8] = b"%s\0";
 
+/// The master's callback: FMI 2.0's variadic logger or FMI 3.0's `logMessage`.
+#[derive(Clone, Copy)]
+enum Callback {
+    Fmi2(fmi2CallbackLogger),
+    Fmi3(fmi3LogMessageCallback),
+}
+
+impl Callback {
+    fn is_some(&self) -> bool {
+        match self {
+            Callback::Fmi2(c) => c.is_some(),
+            Callback::Fmi3(c) => c.is_some(),
+        }
+    }
+}
+
+/// The runtime words its messages with FMI 2.0's names; through an FMI 3.0 callback they name
+/// the FMI 3.0 functions, types and states instead (longest names first).
+const FMI3_NAMES: [(&str, &str); 14] = [
+    ("fmi2SetupExperiment", "fmi3EnterInitializationMode"),
+    ("fmi2NewDiscreteStates", "fmi3UpdateDiscreteStates"),
+    ("fmi2GetDerivatives", "fmi3GetContinuousStateDerivatives"),
+    ("fmi2DeSerializeFMUstate", "fmi3DeserializeFMUState"),
+    ("fmi2GetReal", "fmi3GetFloat64"),
+    ("fmi2SetReal", "fmi3SetFloat64"),
+    ("fmi2GetInteger", "fmi3GetInt32"),
+    ("fmi2SetInteger", "fmi3SetInt32"),
+    ("FMUstate", "FMUState"),
+    (" Real variable", " Float64 variable"),
+    (" Integer variable", " Int32 variable"),
+    ("step complete state", "step mode"),
+    ("GUID", "instantiation token"),
+    ("fmi2", "fmi3"),
+];
+
+/// `message` in FMI 3.0's names (see [`FMI3_NAMES`]).
+pub fn fmi3_wording(message: &str) -> String {
+    let mut m = message.to_string();
+    for (a, b) in FMI3_NAMES {
+        if m.contains(a) {
+            m = m.replace(a, b);
+        }
+    }
+    m
+}
+
 pub struct Logger {
-    callback: fmi2CallbackLogger,
+    callback: Callback,
     env: fmi2ComponentEnvironment,
     name: CString,
     /// Debug-logging switch per category of [`LOG_CATEGORIES`].
@@ -30,7 +77,23 @@ impl Logger {
         logging_on: bool,
     ) -> Self {
         Logger {
-            callback,
+            callback: Callback::Fmi2(callback),
+            env,
+            name: c_string(name),
+            enabled: [logging_on; LOG_CATEGORIES.len()],
+        }
+    }
+
+    /// A logger that calls an FMI 3.0 `logMessage` callback (the instance name is not passed
+    /// to it: FMI 3.0's callback has none).
+    pub fn new3(
+        callback: fmi3LogMessageCallback,
+        env: fmi2ComponentEnvironment,
+        name: &str,
+        logging_on: bool,
+    ) -> Self {
+        Logger {
+            callback: Callback::Fmi3(callback),
             env,
             name: c_string(name),
             enabled: [logging_on; LOG_CATEGORIES.len()],
@@ -64,23 +127,36 @@ impl Logger {
     /// Send one message. Messages with a status of warning or worse always go out; `logEvents`
     /// and `logCalls` only when enabled.
     pub fn log(&self, status: fmi2Status, category: &str, message: &str) {
-        let Some(cb) = self.callback else { return };
+        if !self.callback.is_some() {
+            return;
+        }
         if status == fmi2Status::fmi2OK && !self.is_enabled(category) {
             return;
         }
         let cat = c_string(category);
-        let msg = c_string(message);
-        // SAFETY: the master gave us this callback for exactly this use; every string is a valid
-        // NUL-terminated C string that outlives the call.
-        unsafe {
-            cb(
-                self.env,
-                self.name.as_ptr(),
-                status,
-                cat.as_ptr(),
-                FORMAT.as_ptr().cast(),
-                msg.as_ptr(),
-            );
+        match self.callback {
+            Callback::Fmi2(Some(cb)) => {
+                let msg = c_string(message);
+                // SAFETY: the master gave us this callback for exactly this use; every string is
+                // a valid NUL-terminated C string that outlives the call.
+                unsafe {
+                    cb(
+                        self.env,
+                        self.name.as_ptr(),
+                        status,
+                        cat.as_ptr(),
+                        FORMAT.as_ptr().cast(),
+                        msg.as_ptr(),
+                    );
+                }
+            }
+            Callback::Fmi3(Some(cb)) => {
+                let msg = c_string(&fmi3_wording(message));
+                // SAFETY: as above; fmi3Status has fmi2Status's values (no fmi2Pending is ever
+                // logged).
+                unsafe { cb(self.env, status as libc::c_int, cat.as_ptr(), msg.as_ptr()) }
+            }
+            _ => {}
         }
     }
 

@@ -11,7 +11,9 @@
 //! - [`platform`]: the one platform-specific piece (the library's own file name).
 
 pub mod exports;
+pub mod exports3;
 pub mod ffi;
+pub mod ffi3;
 pub mod handles;
 pub mod instance;
 pub mod logger;

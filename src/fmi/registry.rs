@@ -5,9 +5,9 @@
 //! accepts exactly its own GUID. A library under another name (the crate's
 //! `libur10e_fmu.so`, as used in development) accepts the GUID of any of its models.
 
-use super::instance::{Instance, Interface, Slave};
+use super::instance::{Instance, Interface, Slave, Standard};
 use super::logger::Logger;
-use crate::export::guid::interface_guid;
+use crate::export::guid::{instantiation_token, interface_guid};
 use crate::models::variables::ModelInfo;
 use crate::models::{all_infos, visit_all, Model, ModelVisitor};
 use std::sync::OnceLock;
@@ -22,6 +22,23 @@ pub fn guid_of(info: &ModelInfo) -> &'static str {
             all_infos()
                 .into_iter()
                 .map(|i| (i.identifier, interface_guid(i)))
+                .collect()
+        })
+        .iter()
+        .find(|(id, _)| *id == info.identifier)
+        .map(|(_, g)| g.as_str())
+        .expect("every model is in all_infos")
+}
+
+/// The FMI 3.0 `instantiationToken` the runtime accepts for a model (export's
+/// [`instantiation_token`], computed once per process).
+pub fn token_of(info: &ModelInfo) -> &'static str {
+    static TOKENS: OnceLock<Vec<(&'static str, String)>> = OnceLock::new();
+    TOKENS
+        .get_or_init(|| {
+            all_infos()
+                .into_iter()
+                .map(|i| (i.identifier, instantiation_token(i)))
                 .collect()
         })
         .iter()
@@ -56,7 +73,21 @@ pub fn create(
     interface: Interface,
     logger: Logger,
 ) -> Result<Box<dyn Slave>, (Logger, String)> {
+    create_for(guid, interface, Standard::Fmi2, false, logger)
+}
+
+/// [`create`] for the C functions of `standard`: `key` is the GUID (FMI 2.0) or the
+/// instantiation token (FMI 3.0); `event_mode_used` as [`Instance::new_for`].
+pub fn create_for(
+    guid: &str,
+    interface: Interface,
+    standard: Standard,
+    event_mode_used: bool,
+    logger: Logger,
+) -> Result<Box<dyn Slave>, (Logger, String)> {
     struct Find<'a> {
+        standard: Standard,
+        event_mode_used: bool,
         only: Option<&'static str>,
         guid: &'a str,
         interface: Interface,
@@ -68,17 +99,24 @@ pub fn create(
             let info = M::info();
             if self.found.is_some()
                 || self.only.is_some_and(|id| id != info.identifier)
-                || guid_of(info) != self.guid
+                || key_of(self.standard, info) != self.guid
             {
                 return;
             }
             if let Some(logger) = self.logger.take() {
-                self.found = Some(Box::new(Instance::<M>::new(logger, self.interface)));
+                self.found = Some(Box::new(Instance::<M>::new_for(
+                    logger,
+                    self.interface,
+                    self.standard,
+                    self.event_mode_used,
+                )));
             }
         }
     }
     let only = library_model();
     let mut f = Find {
+        standard,
+        event_mode_used,
         only,
         guid,
         interface,
@@ -93,14 +131,31 @@ pub fn create(
                 .logger
                 .take()
                 .expect("the logger is only taken on success");
+            let (function, what) = match standard {
+                Standard::Fmi2 => ("fmi2Instantiate", "GUID"),
+                Standard::Fmi3 => ("fmi3Instantiate", "instantiation token"),
+            };
             let why = match only {
                 Some(id) => {
-                    let expected = all_infos().into_iter().find(|i| i.identifier == id).map(guid_of).unwrap_or_default();
-                    format!("fmi2Instantiate: the GUID {guid} does not match {id}'s GUID {expected}; the FMU and its modelDescription.xml do not belong together.")
+                    let expected = all_infos()
+                        .into_iter()
+                        .find(|i| i.identifier == id)
+                        .map(|i| key_of(standard, i))
+                        .unwrap_or_default();
+                    format!("{function}: the {what} {guid} does not match {id}'s {what} {expected}; the FMU and its modelDescription.xml do not belong together.")
                 }
-                None => format!("fmi2Instantiate: the GUID {guid} belongs to none of the models of this library."),
+                None => format!(
+                    "{function}: the {what} {guid} belongs to none of the models of this library."
+                ),
             };
             Err((logger, why))
         }
+    }
+}
+
+fn key_of(standard: Standard, info: &ModelInfo) -> &'static str {
+    match standard {
+        Standard::Fmi2 => guid_of(info),
+        Standard::Fmi3 => token_of(info),
     }
 }
