@@ -10,6 +10,9 @@
 //! - `--check`: only compare the generated XML and docs/interface.md with the committed files;
 //! - `--generate-only`: only write the generated XML and docs/interface.md (no library build);
 //! - `--require-all-platforms`: fail instead of leaving a platform out (the test command);
+//! - `--skip-platforms LIST`: leave the FMI 3.0 platforms of the comma-separated LIST
+//!   (`x86_64-linux`, `x86_64-windows`, `aarch64-linux`) out of `fmu/fmi3/`, not built at all
+//!   (the second folder of tests/reproducible.sh);
 //! - `--panic-probe DIR`: instead of the FMUs, build test-only libraries with the `panic-probe`
 //!   feature into `DIR/<platform>/` (both platforms required).
 
@@ -32,15 +35,23 @@ fn build_libraries(
     missing: &mut Vec<String>,
 ) -> Result<Vec<Built>, String> {
     let mut built = Vec::new();
-    let linux = targets::build_linux64(root, opts_linux, strict)?;
-    if let Some(note) = &linux.note {
-        missing.push(note.clone());
-    }
-    built.push(linux);
-    match targets::build_win64(root, opts_win)? {
-        Ok(win) => built.push(win),
-        Err(why) if strict => return Err(why),
-        Err(why) => missing.push(why),
+    // Side by side (targets::two_at_a_time): each build's fat-LTO compile leaves a core idle.
+    type Outcome = Result<Result<Built, String>, String>;
+    let jobs: Vec<targets::Job<Outcome>> = vec![
+        Box::new(|| targets::build_linux64(root, opts_linux, strict).map(Ok)),
+        Box::new(|| targets::build_win64(root, opts_win)),
+    ];
+    for outcome in targets::two_at_a_time(jobs) {
+        match outcome? {
+            Ok(b) => {
+                if let Some(note) = &b.note {
+                    missing.push(note.clone());
+                }
+                built.push(b);
+            }
+            Err(why) if strict => return Err(why),
+            Err(why) => missing.push(why),
+        }
     }
     for b in &built {
         if !b.path.is_file() {
@@ -113,7 +124,7 @@ fn release_profile() -> bool {
         .unwrap_or(true)
 }
 
-fn build_fmus(root: &Path, strict: bool) -> Result<(), String> {
+fn build_fmus(root: &Path, strict: bool, skip: &[String]) -> Result<(), String> {
     let release = release_profile();
     let mut missing = Vec::new();
     let linux = Options {
@@ -154,7 +165,7 @@ fn build_fmus(root: &Path, strict: bool) -> Result<(), String> {
             guid::interface_guid(info)
         );
     }
-    build_fmi3_fmus(root, release, strict, &mut missing)?;
+    build_fmi3_fmus(root, release, strict, skip, &mut missing)?;
     for m in &missing {
         eprintln!("build-fmus: warning: {m}");
     }
@@ -167,9 +178,10 @@ fn build_fmi3_fmus(
     root: &Path,
     release: bool,
     strict: bool,
+    skip: &[String],
     missing: &mut Vec<String>,
 ) -> Result<(), String> {
-    let built = targets::build_fmi3(root, release, strict, missing)?;
+    let built = targets::build_fmi3(root, release, strict, skip, missing)?;
     let bytes: Vec<(&str, Vec<u8>)> = built
         .iter()
         .map(|b| {
@@ -226,6 +238,29 @@ fn build_probes(root: &Path, dir: &Path) -> Result<(), String> {
     Ok(())
 }
 
+/// The FMI 3.0 platforms named by `--skip-platforms LIST` (none without it).
+fn skip_platforms(args: &[String]) -> Result<Vec<String>, String> {
+    const TUPLES: [&str; 3] = ["x86_64-linux", "x86_64-windows", "aarch64-linux"];
+    let Some(i) = args.iter().position(|a| a == "--skip-platforms") else {
+        return Ok(Vec::new());
+    };
+    let list = args
+        .get(i + 1)
+        .ok_or("--skip-platforms needs a comma-separated list of FMI 3.0 platforms")?;
+    list.split(',')
+        .map(|p| {
+            if TUPLES.contains(&p) {
+                Ok(p.to_string())
+            } else {
+                Err(format!(
+                    "--skip-platforms: {p:?} is not an FMI 3.0 platform of these FMUs ({})",
+                    TUPLES.join(", ")
+                ))
+            }
+        })
+        .collect()
+}
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
@@ -240,12 +275,14 @@ fn main() -> ExitCode {
             let check_only = args.iter().any(|a| a == "--check");
             let generate_only = args.iter().any(|a| a == "--generate-only");
             let strict = args.iter().any(|a| a == "--require-all-platforms");
-            write_generated(&root, check_only).and_then(|()| {
-                if check_only || generate_only {
-                    Ok(())
-                } else {
-                    build_fmus(&root, strict)
-                }
+            skip_platforms(&args).and_then(|skip| {
+                write_generated(&root, check_only).and_then(|()| {
+                    if check_only || generate_only {
+                        Ok(())
+                    } else {
+                        build_fmus(&root, strict, &skip)
+                    }
+                })
             })
         }
     };

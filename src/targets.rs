@@ -11,7 +11,12 @@
 //!   `x86_64-pc-windows-gnu` from its source (`rust-web-src`, `-Zbuild-std`) and links with
 //!   mingw-w64's gcc. The DLL imports only Windows system DLLs.
 //!
-//! Both cross builds remap the source paths they embed, so the same sources and toolchains give
+//! - `aarch64-linux` (FMI 3.0 archives only: FMI 2.0 names no folder for it): Debian's Rust 1.96
+//!   builds std for `aarch64-unknown-linux-gnu` from its source (`-Zbuild-std`, as for win64),
+//!   and `cargo zigbuild` links it against glibc 2.17's symbol versions
+//!   (`aarch64-unknown-linux-gnu.2.17`), with zig's own unwinder (no libgcc_s).
+//!
+//! Every cross build remaps the source paths it embeds, so the same sources and toolchains give
 //! the same bytes wherever the repository is cloned. What is missing is named with the one line
 //! that installs it (`bash toolchains/install.sh`).
 
@@ -24,7 +29,7 @@ pub const INSTALL: &str = "bash toolchains/install.sh";
 /// A library built for one FMI platform.
 pub struct Built {
     /// The platform folder name: FMI 2.0's `linux64`, `win64`; FMI 3.0's platform tuples
-    /// `x86_64-linux`, `x86_64-windows` ([`build_fmi3`]).
+    /// `x86_64-linux`, `x86_64-windows`, `aarch64-linux` ([`build_fmi3`]).
     pub platform: &'static str,
     pub path: PathBuf,
     /// Something the user should know about this build (a fallback), if any.
@@ -139,6 +144,13 @@ fn sha256_hex(bytes: &[u8]) -> String {
 /// packages, no root needed; the same venv and stamp as `toolchains/install.sh`, so either one
 /// finds the other's work). `Err` says why it could not be created.
 fn ensure_zig(root: &Path) -> Result<PathBuf, String> {
+    // Once per run: the builds run side by side ([`two_at_a_time`]), and two of them creating
+    // the same venv would delete each other's; the second waits for the first's answer.
+    static ZIG: std::sync::OnceLock<Result<PathBuf, String>> = std::sync::OnceLock::new();
+    ZIG.get_or_init(|| create_zig(root)).clone()
+}
+
+fn create_zig(root: &Path) -> Result<PathBuf, String> {
     let venv = toolchain_venv(root);
     let zigbuild = venv.join("bin").join("cargo-zigbuild");
     let req = root.join("toolchains").join("requirements.txt");
@@ -253,17 +265,15 @@ pub fn build_linux64(root: &Path, opts: &Options, strict: bool) -> Result<Built,
     }
 }
 
-/// What the win64 build needs, or the sentence that says what is missing.
-struct WinToolchain {
+/// A Rust compiler that can build std for another target (`-Zbuild-std`): Debian's 1.96 with
+/// the std source of exactly that compiler.
+struct StdToolchain {
     cargo: PathBuf,
     rustc: PathBuf,
-    linker: PathBuf,
 }
 
-fn win64_toolchain() -> Result<WinToolchain, String> {
-    let missing = |what: &str| {
-        format!("win64 skipped: {what} is missing; install the win64 toolchain with: {INSTALL}")
-    };
+/// `missing` turns what is missing into the sentence that says so.
+fn std_toolchain(missing: &dyn Fn(&str) -> String) -> Result<StdToolchain, String> {
     let cargo = PathBuf::from(std::env::var("WIN64_CARGO").unwrap_or("/usr/bin/cargo".into()));
     let rustc = PathBuf::from(std::env::var("WIN64_RUSTC").unwrap_or("/usr/bin/rustc".into()));
     if !cargo.is_file() || !rustc.is_file() {
@@ -280,6 +290,21 @@ fn win64_toolchain() -> Result<WinToolchain, String> {
     {
         return Err(missing("the std source of that compiler (rust-web-src)"));
     }
+    Ok(StdToolchain { cargo, rustc })
+}
+
+/// What the win64 build needs, or the sentence that says what is missing.
+struct WinToolchain {
+    cargo: PathBuf,
+    rustc: PathBuf,
+    linker: PathBuf,
+}
+
+fn win64_toolchain() -> Result<WinToolchain, String> {
+    let missing = |what: &str| {
+        format!("win64 skipped: {what} is missing; install the win64 toolchain with: {INSTALL}")
+    };
+    let StdToolchain { cargo, rustc } = std_toolchain(&missing)?;
     let linker = find_in_path("x86_64-w64-mingw32-gcc-posix", &[])
         .or_else(|| find_in_path("x86_64-w64-mingw32-gcc", &[]))
         .ok_or_else(|| missing("the mingw-w64 linker (gcc-mingw-w64-x86-64)"))?;
@@ -321,45 +346,66 @@ pub fn build_win64(root: &Path, opts: &Options) -> Result<Result<Built, String>,
 }
 
 /// The FMI 3.0 libraries (the crate with the feature `fmi3`: it exports exactly the fmi3
-/// functions), one [`Built`] per FMI 3.0 platform tuple: `x86_64-linux` (the zig build for
-/// glibc 2.17, as linux64) and `x86_64-windows` (as win64, where its toolchain is installed). They
-/// are built in target folders of their own (`<target>/fmi3`, `<target>/fmi3-win64`), so the
-/// FMI 2.0 libraries in `<target>/` and `<target>/win64` are never overwritten by them and
+/// functions), one [`Built`] per FMI 3.0 platform tuple: `aarch64-linux` ([`build_aarch64_linux`],
+/// where its toolchain is installed), `x86_64-linux` (the zig build for glibc 2.17, as linux64)
+/// and `x86_64-windows` (as win64, where its toolchain is installed), built two at a time
+/// ([`two_at_a_time`]; aarch64 first, the longest from cold, std included). They are built in
+/// target folders of their own (`<target>/fmi3`, `<target>/fmi3-win64`, `<target>/aarch64`), so
+/// the FMI 2.0 libraries in `<target>/` and `<target>/win64` are never overwritten by them and
 /// neither build relinks the other's. What is left out goes into `missing` (an error instead
-/// when `strict`), as for FMI 2.0.
-///
-/// A further platform is one more build here that pushes its `Built` with its tuple as
-/// `platform` (e.g. `aarch64-linux`); the archive's folder follows from it.
+/// when `strict`), as for FMI 2.0; the platforms named in `skip` are not built at all (the
+/// second folder of tests/reproducible.sh).
 pub fn build_fmi3(
     root: &Path,
     release: bool,
     strict: bool,
+    skip: &[String],
     missing: &mut Vec<String>,
 ) -> Result<Vec<Built>, String> {
-    let mut built = Vec::new();
     let linux = Options {
         release,
         features: &["fmi3"],
         target_subdir: "fmi3",
     };
-    let mut lib = build_linux64(root, &linux, strict)?;
-    if let Some(note) = &lib.note {
-        missing.push(format!("FMI 3.0 {note}"));
-    }
-    lib.platform = "x86_64-linux";
-    built.push(lib);
     let win = Options {
         release,
         features: &["fmi3"],
         target_subdir: "fmi3-win64",
     };
-    match build_win64(root, &win)? {
-        Ok(mut lib) => {
-            lib.platform = "x86_64-windows";
-            built.push(lib);
+    let arm = Options {
+        release,
+        features: &["fmi3"],
+        target_subdir: "aarch64",
+    };
+    type Outcome = Result<Result<Built, String>, String>;
+    let tuple = |platform: &'static str| move |b: Built| Built { platform, ..b };
+    let mut jobs: Vec<(&str, Job<Outcome>)> = vec![
+        (
+            "aarch64-linux",
+            Box::new(|| build_aarch64_linux(root, &arm)),
+        ),
+        (
+            "x86_64-linux",
+            Box::new(|| build_linux64(root, &linux, strict).map(|b| Ok(tuple("x86_64-linux")(b)))),
+        ),
+        (
+            "x86_64-windows",
+            Box::new(|| build_win64(root, &win).map(|r| r.map(tuple("x86_64-windows")))),
+        ),
+    ];
+    jobs.retain(|(platform, _)| !skip.iter().any(|s| s == platform));
+    let mut built = Vec::new();
+    for outcome in two_at_a_time(jobs.into_iter().map(|(_, job)| job).collect()) {
+        match outcome? {
+            Ok(lib) => {
+                if let Some(note) = &lib.note {
+                    missing.push(format!("FMI 3.0 {note}"));
+                }
+                built.push(lib);
+            }
+            Err(why) if strict => return Err(why),
+            Err(why) => missing.push(format!("FMI 3.0 {why}")),
         }
-        Err(why) if strict => return Err(why),
-        Err(why) => missing.push(format!("FMI 3.0 {why}")),
     }
     for b in &built {
         if !b.path.is_file() {
@@ -367,4 +413,97 @@ pub fn build_fmi3(
         }
     }
     Ok(built)
+}
+
+/// Build the aarch64-linux library (glibc 2.17) for the FMI 3.0 archives: `Ok(Err(why))` when
+/// the toolchain is missing (Debian's Rust 1.96 with its std source, or zig), `Err` when the
+/// build itself fails.
+pub fn build_aarch64_linux(root: &Path, opts: &Options) -> Result<Result<Built, String>, String> {
+    let missing = |what: &str| {
+        format!(
+            "aarch64-linux skipped: {what} is missing; install the aarch64 toolchain with: \
+             {INSTALL}"
+        )
+    };
+    let tc = match std_toolchain(&missing) {
+        Ok(tc) => tc,
+        Err(why) => return Ok(Err(why)),
+    };
+    let zigbuild = match ensure_zig(root) {
+        Ok(zb) => zb,
+        Err(why) => return Ok(Err(missing(&format!("cargo-zigbuild ({why})")))),
+    };
+    let triple = "aarch64-unknown-linux-gnu";
+    let target = target_root(root).join(opts.target_subdir);
+    let mut cmd = cargo_lib(&tc.cargo, "zigbuild", root, opts);
+    // cargo finds `cargo-zigbuild` (and it finds zig) on PATH: put its folder first; it calls
+    // back the cargo that started it (Debian's), which builds std with Debian's rustc.
+    let bin_dir = zigbuild
+        .parent()
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| toolchain_venv(root).join("bin"));
+    let path = std::env::var_os("PATH").unwrap_or_default();
+    let paths = std::iter::once(bin_dir).chain(std::env::split_paths(&path));
+    cmd.env(
+        "PATH",
+        std::env::join_paths(paths).map_err(|e| e.to_string())?,
+    )
+    .args([
+        "--target",
+        &format!("{triple}.2.17"),
+        "-Zbuild-std=std,panic_unwind",
+    ])
+    .arg("--target-dir")
+    .arg(&target)
+    .env("RUSTC", &tc.rustc)
+    // As for win64: build-std is unstable, and Debian's stable compiler of exactly the std
+    // source it ships allows it with the bootstrap switch.
+    .env("RUSTC_BOOTSTRAP", "1")
+    .env("CARGO_ENCODED_RUSTFLAGS", remap_flags(root));
+    run(cmd, "aarch64-linux (zig, glibc 2.17)")?;
+    Ok(Ok(Built {
+        platform: "aarch64-linux",
+        path: target
+            .join(triple)
+            .join(profile_dir(opts.release))
+            .join("libur10e_fmu.so"),
+        note: None,
+    }))
+}
+
+/// A library build to run: a closure giving its result.
+pub type Job<'a, T> = Box<dyn FnOnce() -> T + Send + 'a>;
+
+/// Run the jobs two at a time, in their order, and give their results in that order. A cargo
+/// build keeps both cores of a 2-core machine busy while it compiles the dependencies, but the
+/// fat-LTO compile of the crate itself (one codegen unit) is single-threaded, and it is most of
+/// a warm build: two builds side by side fill the core the other leaves idle.
+pub fn two_at_a_time<T: Send>(jobs: Vec<Job<'_, T>>) -> Vec<T> {
+    use std::sync::Mutex;
+    let n = jobs.len();
+    let queue = Mutex::new(jobs.into_iter().enumerate().collect::<Vec<_>>());
+    let results: Mutex<Vec<Option<T>>> = Mutex::new((0..n).map(|_| None).collect());
+    std::thread::scope(|s| {
+        for _ in 0..2 {
+            s.spawn(|| loop {
+                // The next job, in order.
+                let job = {
+                    let mut q = queue.lock().unwrap_or_else(|e| e.into_inner());
+                    if q.is_empty() {
+                        break;
+                    }
+                    q.remove(0)
+                };
+                let (i, f) = job;
+                let r = f();
+                results.lock().unwrap_or_else(|e| e.into_inner())[i] = Some(r);
+            });
+        }
+    });
+    results
+        .into_inner()
+        .unwrap_or_else(|e| e.into_inner())
+        .into_iter()
+        .map(|r| r.expect("every job ran"))
+        .collect()
 }

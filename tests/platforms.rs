@@ -22,7 +22,7 @@ use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
-use ur10e_fmu::export::guid::interface_guid;
+use ur10e_fmu::export::guid::{instantiation_token, interface_guid};
 use ur10e_fmu::models::all_infos;
 use ur10e_fmu::models::variables::{Causality, ModelInfo, VarType};
 use ur10e_fmu::robot::family::{RobotSpec, UR10E};
@@ -49,8 +49,11 @@ fn fmi2_functions() -> BTreeSet<String> {
 }
 
 fn archive_entry(id: &str, entry: &str) -> Vec<u8> {
-    let path = root().join("fmu").join(format!("{id}.fmu"));
-    let file = std::fs::File::open(&path)
+    archive_entry_of(&root().join("fmu").join(format!("{id}.fmu")), id, entry)
+}
+
+fn archive_entry_of(path: &Path, id: &str, entry: &str) -> Vec<u8> {
+    let file = std::fs::File::open(path)
         .unwrap_or_else(|_| panic!("{} is missing: run `cargo run --release`", path.display()));
     let mut zip = zip::ZipArchive::new(file).expect("a zip archive");
     let mut f = zip
@@ -155,54 +158,76 @@ fn every_archive_carries_linux64_and_win64() {
     }
 }
 
-#[test]
-fn linux64_library_needs_glibc_2_17_and_only_the_basic_libraries() {
-    // The dynamic linker is part of every glibc; the .so names it because it defines
-    // __tls_get_addr (thread-local storage of Rust's standard library).
+/// An ELF library of `machine` that needs glibc 2.17 at most, only libc, libm, libdl,
+/// libpthread and the dynamic linker `loader` (it names it because it defines `__tls_get_addr`,
+/// the thread-local storage of Rust's standard library), and exports exactly `exports`.
+fn check_elf(what: &str, bytes: &[u8], machine: u16, loader: &str, exports: &BTreeSet<String>) {
+    let elf = Elf::parse(bytes).expect("an ELF file");
+    assert_eq!(elf.header.e_machine, machine, "{what}: e_machine");
+    assert!(
+        elf.is_64 && elf.little_endian,
+        "{what}: 64-bit little-endian"
+    );
     let allowed = [
         "libc.so.6",
         "libm.so.6",
         "libdl.so.2",
         "libpthread.so.0",
-        "ld-linux-x86-64.so.2",
+        loader,
     ];
-    for info in all_infos() {
-        let id = info.identifier;
-        let bytes = so(id);
-        let elf = Elf::parse(&bytes).expect("an ELF file");
-        for lib in &elf.libraries {
-            assert!(allowed.contains(lib), "{id}.so needs {lib}");
-        }
-        let mut highest = (0u32, 0u32);
-        let verneed = elf.verneed.as_ref().expect("glibc symbol versions");
-        for need in verneed.iter() {
-            for aux in need.iter() {
-                let name = elf.dynstrtab.get_at(aux.vna_name).unwrap_or("");
-                if let Some(v) = name.strip_prefix("GLIBC_") {
-                    let mut parts = v.split('.').map(|p| p.parse::<u32>().unwrap_or(0));
-                    let version = (parts.next().unwrap_or(0), parts.next().unwrap_or(0));
-                    highest = highest.max(version);
-                } else {
-                    assert!(
-                        !name.starts_with("GCC_") && !name.starts_with("GLIBCXX"),
-                        "{id}.so needs {name}"
-                    );
-                }
+    for lib in &elf.libraries {
+        assert!(allowed.contains(lib), "{what} needs {lib}");
+    }
+    let mut highest = (0u32, 0u32);
+    let verneed = elf.verneed.as_ref().expect("glibc symbol versions");
+    for need in verneed.iter() {
+        for aux in need.iter() {
+            let name = elf.dynstrtab.get_at(aux.vna_name).unwrap_or("");
+            if let Some(v) = name.strip_prefix("GLIBC_") {
+                let mut parts = v.split('.').map(|p| p.parse::<u32>().unwrap_or(0));
+                let version = (parts.next().unwrap_or(0), parts.next().unwrap_or(0));
+                highest = highest.max(version);
+            } else {
+                assert!(
+                    !name.starts_with("GCC_") && !name.starts_with("GLIBCXX"),
+                    "{what} needs {name}"
+                );
             }
         }
-        assert!(
-            ((2, 2)..=(2, 17)).contains(&highest),
-            "{id}.so needs GLIBC_{}.{}, more than 2.17",
-            highest.0,
-            highest.1
+    }
+    assert!(
+        ((2, 2)..=(2, 17)).contains(&highest),
+        "{what} needs GLIBC_{}.{}, more than 2.17",
+        highest.0,
+        highest.1
+    );
+    let exported: BTreeSet<String> = elf
+        .dynsyms
+        .iter()
+        .filter(|s| s.st_value != 0 && s.st_bind() != goblin::elf::sym::STB_LOCAL)
+        .filter_map(|s| elf.dynstrtab.get_at(s.st_name).map(String::from))
+        .collect();
+    assert_eq!(&exported, exports, "{what} exports");
+    let imported = elf
+        .dynsyms
+        .iter()
+        .filter(|s| s.st_value == 0 && s.st_name != 0)
+        .filter_map(|s| elf.dynstrtab.get_at(s.st_name).map(String::from));
+    let bad = platform_maths(imported);
+    assert!(bad.is_empty(), "{what} imports platform maths: {bad:?}");
+}
+
+#[test]
+fn linux64_library_needs_glibc_2_17_and_only_the_basic_libraries() {
+    for info in all_infos() {
+        let id = info.identifier;
+        check_elf(
+            &format!("{id}.so"),
+            &so(id),
+            goblin::elf::header::EM_X86_64,
+            "ld-linux-x86-64.so.2",
+            &fmi2_functions(),
         );
-        let exports: BTreeSet<String> = elf
-            .dynsyms
-            .iter()
-            .filter(|s| s.st_value != 0 && s.st_bind() != goblin::elf::sym::STB_LOCAL)
-            .filter_map(|s| elf.dynstrtab.get_at(s.st_name).map(String::from))
-            .collect();
-        assert_eq!(exports, fmi2_functions(), "{id}.so exports");
     }
 }
 
@@ -226,46 +251,38 @@ fn is_system_dll(name: &str) -> bool {
     SYSTEM.contains(&n.as_str()) || n.starts_with("api-ms-win-core-")
 }
 
+/// A 64-bit x86_64 DLL that exports exactly `exports` and imports only Windows system DLLs and
+/// no maths function.
+fn check_pe(what: &str, bytes: &[u8], exports: &BTreeSet<String>) {
+    let pe = PE::parse(bytes).expect("a PE file");
+    assert!(pe.is_64 && pe.is_lib, "{what} is a 64-bit DLL");
+    assert_eq!(
+        pe.header.coff_header.machine,
+        goblin::pe::header::COFF_MACHINE_X86_64,
+        "{what}: machine"
+    );
+    let exported: BTreeSet<String> = pe
+        .exports
+        .iter()
+        .filter_map(|e| e.name.map(String::from))
+        .collect();
+    assert_eq!(&exported, exports, "{what} exports");
+    assert!(!pe.libraries.is_empty());
+    for lib in &pe.libraries {
+        assert!(
+            is_system_dll(lib),
+            "{what} imports {lib}, not a Windows system DLL"
+        );
+    }
+    let bad = platform_maths(pe.imports.iter().map(|i| i.name.to_string()));
+    assert!(bad.is_empty(), "{what} imports platform maths: {bad:?}");
+}
+
 #[test]
 fn win64_dll_exports_exactly_the_fmi2_functions_and_imports_only_system_dlls() {
     for info in all_infos() {
         let id = info.identifier;
-        let bytes = dll(id);
-        let pe = PE::parse(&bytes).expect("a PE file");
-        assert!(pe.is_64 && pe.is_lib, "{id}.dll is a 64-bit DLL");
-        let exports: BTreeSet<String> = pe
-            .exports
-            .iter()
-            .filter_map(|e| e.name.map(String::from))
-            .collect();
-        assert_eq!(exports, fmi2_functions(), "{id}.dll exports");
-        assert!(!pe.libraries.is_empty());
-        for lib in &pe.libraries {
-            assert!(
-                is_system_dll(lib),
-                "{id}.dll imports {lib}, not a Windows system DLL"
-            );
-        }
-    }
-}
-
-#[test]
-fn no_maths_function_comes_from_the_platform() {
-    for info in all_infos() {
-        let id = info.identifier;
-        let bytes = so(id);
-        let elf = Elf::parse(&bytes).unwrap();
-        let imported = elf
-            .dynsyms
-            .iter()
-            .filter(|s| s.st_value == 0 && s.st_name != 0)
-            .filter_map(|s| elf.dynstrtab.get_at(s.st_name).map(String::from));
-        let bad = platform_maths(imported);
-        assert!(bad.is_empty(), "{id}.so imports platform maths: {bad:?}");
-        let bytes = dll(id);
-        let pe = PE::parse(&bytes).unwrap();
-        let bad = platform_maths(pe.imports.iter().map(|i| i.name.to_string()));
-        assert!(bad.is_empty(), "{id}.dll imports platform maths: {bad:?}");
+        check_pe(&format!("{id}.dll"), &dll(id), &fmi2_functions());
     }
 }
 
@@ -436,15 +453,35 @@ fn bits(x: f64) -> String {
     format!("{:016x}", x.to_bits())
 }
 
-/// The host's plan for `info`: its GUID, another model's GUID, 1000 steps of 1 ms, every Real
-/// input moving as a triangle wave around its start value, every output digested.
+/// The host's plan for `info` (fmu_host.c): its GUID, another model's GUID, 1000 steps of 1 ms,
+/// every Real input moving as a triangle wave around its start value, every output digested.
 fn plan(info: &ModelInfo, foreign: &ModelInfo) -> String {
-    let mut p = format!(
-        "guid {}\nforeign_guid {}\nsteps 1000\nstep {}\n",
+    let head = format!(
+        "guid {}\nforeign_guid {}\n",
         interface_guid(info),
-        interface_guid(foreign),
-        bits(1e-3)
+        interface_guid(foreign)
     );
+    plan_with(info, head, |vr| vr)
+}
+
+/// The same plan for the FMI 3.0 host (fmu_host3.c): the instantiation tokens, and each element
+/// under the value reference of its array, in the same order, so the two hosts feed the same
+/// bits and digest the same outputs.
+fn plan3(info: &ModelInfo, foreign: &ModelInfo) -> String {
+    let head = format!(
+        "token {}\nforeign_token {}\n",
+        instantiation_token(info),
+        instantiation_token(foreign)
+    );
+    plan_with(info, head, |vr| {
+        info.array_of(vr)
+            .unwrap_or_else(|| panic!("{}: variable {vr} is in no array", info.identifier))
+            .array_vr()
+    })
+}
+
+fn plan_with(info: &ModelInfo, head: String, vr_of: impl Fn(u32) -> u32) -> String {
+    let mut p = format!("{head}steps 1000\nstep {}\n", bits(1e-3));
     let robot = RobotSpec::of_identifier(info.identifier).expect("a robot of the family");
     let wrist_scale = robot.tau_max[5] / UR10E.tau_max[5];
     let mut k = 0;
@@ -466,7 +503,7 @@ fn plan(info: &ModelInfo, foreign: &ModelInfo) -> String {
                 let base = v.start.unwrap_or(0.0);
                 p += &format!(
                     "in {} {} {} {}\n",
-                    v.vr,
+                    vr_of(v.vr),
                     bits(base),
                     bits(amp),
                     150 + 37 * k
@@ -478,7 +515,7 @@ fn plan(info: &ModelInfo, foreign: &ModelInfo) -> String {
                     VarType::Integer => "i",
                     VarType::Boolean => "b",
                 };
-                p += &format!("out {kind} {}\n", v.vr);
+                p += &format!("out {kind} {}\n", vr_of(v.vr));
             }
             _ => {}
         }
@@ -589,5 +626,388 @@ fn a_panic_inside_the_library_is_fenced_on_both_platforms() {
     let on_windows = run_host(wine, "panic probe on win64 (Wine)");
     for out in [&on_linux, &on_windows] {
         assert!(out.starts_with("fenced status 4"), "{out}");
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The FMI 3.0 archives (`fmu/fmi3/<id>.fmu`): three platforms, the same bits on each and as the
+// FMI 2.0 archive's.
+
+/// Every function of FMI 3.0's fmi3Functions.h (the standard requires an FMU to export them
+/// all), written out here from the standard rather than taken from the build.
+const FMI3_FUNCTIONS: &[&str] = &[
+    "fmi3GetVersion",
+    "fmi3SetDebugLogging",
+    "fmi3InstantiateModelExchange",
+    "fmi3InstantiateCoSimulation",
+    "fmi3InstantiateScheduledExecution",
+    "fmi3FreeInstance",
+    "fmi3EnterInitializationMode",
+    "fmi3ExitInitializationMode",
+    "fmi3EnterEventMode",
+    "fmi3Terminate",
+    "fmi3Reset",
+    "fmi3GetFloat32",
+    "fmi3GetFloat64",
+    "fmi3GetInt8",
+    "fmi3GetUInt8",
+    "fmi3GetInt16",
+    "fmi3GetUInt16",
+    "fmi3GetInt32",
+    "fmi3GetUInt32",
+    "fmi3GetInt64",
+    "fmi3GetUInt64",
+    "fmi3GetBoolean",
+    "fmi3GetString",
+    "fmi3GetBinary",
+    "fmi3GetClock",
+    "fmi3SetFloat32",
+    "fmi3SetFloat64",
+    "fmi3SetInt8",
+    "fmi3SetUInt8",
+    "fmi3SetInt16",
+    "fmi3SetUInt16",
+    "fmi3SetInt32",
+    "fmi3SetUInt32",
+    "fmi3SetInt64",
+    "fmi3SetUInt64",
+    "fmi3SetBoolean",
+    "fmi3SetString",
+    "fmi3SetBinary",
+    "fmi3SetClock",
+    "fmi3GetNumberOfVariableDependencies",
+    "fmi3GetVariableDependencies",
+    "fmi3GetFMUState",
+    "fmi3SetFMUState",
+    "fmi3FreeFMUState",
+    "fmi3SerializedFMUStateSize",
+    "fmi3SerializeFMUState",
+    "fmi3DeserializeFMUState",
+    "fmi3GetDirectionalDerivative",
+    "fmi3GetAdjointDerivative",
+    "fmi3EnterConfigurationMode",
+    "fmi3ExitConfigurationMode",
+    "fmi3GetIntervalDecimal",
+    "fmi3GetIntervalFraction",
+    "fmi3GetShiftDecimal",
+    "fmi3GetShiftFraction",
+    "fmi3SetIntervalDecimal",
+    "fmi3SetIntervalFraction",
+    "fmi3SetShiftDecimal",
+    "fmi3SetShiftFraction",
+    "fmi3EvaluateDiscreteStates",
+    "fmi3UpdateDiscreteStates",
+    "fmi3EnterContinuousTimeMode",
+    "fmi3CompletedIntegratorStep",
+    "fmi3SetTime",
+    "fmi3SetContinuousStates",
+    "fmi3GetContinuousStateDerivatives",
+    "fmi3GetEventIndicators",
+    "fmi3GetContinuousStates",
+    "fmi3GetNominalsOfContinuousStates",
+    "fmi3GetNumberOfEventIndicators",
+    "fmi3GetNumberOfContinuousStates",
+    "fmi3EnterStepMode",
+    "fmi3GetOutputDerivatives",
+    "fmi3DoStep",
+    "fmi3ActivateModelPartition",
+];
+
+fn fmi3_functions() -> BTreeSet<String> {
+    FMI3_FUNCTIONS.iter().map(|f| f.to_string()).collect()
+}
+
+/// A library of `fmu/fmi3/<id>.fmu`: `binaries/<platform>/<id>.<ext>`.
+fn fmi3_library(id: &str, platform: &str, ext: &str) -> Vec<u8> {
+    let path = root().join("fmu").join("fmi3").join(format!("{id}.fmu"));
+    archive_entry_of(&path, id, &format!("binaries/{platform}/{id}.{ext}"))
+}
+
+#[test]
+fn fmi3_functions_are_the_75_of_the_standard() {
+    assert_eq!(FMI3_FUNCTIONS.len(), 75);
+    assert_eq!(fmi3_functions().len(), 75, "no name twice");
+}
+
+#[test]
+fn fmi3_linux_libraries_need_glibc_2_17_and_export_exactly_the_fmi3_functions() {
+    for info in all_infos() {
+        let id = info.identifier;
+        check_elf(
+            &format!("fmi3/{id}.fmu x86_64-linux/{id}.so"),
+            &fmi3_library(id, "x86_64-linux", "so"),
+            goblin::elf::header::EM_X86_64,
+            "ld-linux-x86-64.so.2",
+            &fmi3_functions(),
+        );
+        check_elf(
+            &format!("fmi3/{id}.fmu aarch64-linux/{id}.so"),
+            &fmi3_library(id, "aarch64-linux", "so"),
+            goblin::elf::header::EM_AARCH64,
+            "ld-linux-aarch64.so.1",
+            &fmi3_functions(),
+        );
+    }
+}
+
+#[test]
+fn fmi3_windows_dll_exports_exactly_the_fmi3_functions_and_imports_only_system_dlls() {
+    for info in all_infos() {
+        let id = info.identifier;
+        check_pe(
+            &format!("fmi3/{id}.fmu x86_64-windows/{id}.dll"),
+            &fmi3_library(id, "x86_64-windows", "dll"),
+            &fmi3_functions(),
+        );
+    }
+}
+
+/// The fused multiply-add instructions of A64 (FMADD, FMSUB, FNMADD, FNMSUB; FMLA, FMLS by
+/// vector and by element, scalar and vector, every precision) among the 32-bit words of `text`:
+/// (offset, word). x86_64's baseline has no FMA, so a fused operation on aarch64 alone would
+/// round differently from the same source on x86_64.
+fn fused_multiply_adds(text: &[u8]) -> Vec<(usize, u32)> {
+    const PATTERNS: &[(u32, u32)] = &[
+        (0xff00_0000, 0x1f00_0000), // FP data-processing, 3 sources (FMADD ... FNMSUB)
+        (0xbf20_fc00, 0x0e20_cc00), // FMLA/FMLS (vector), single and double
+        (0xbf60_fc00, 0x0e40_0c00), // FMLA/FMLS (vector), half precision
+        (0xbf80_b400, 0x0f80_1000), // FMLA/FMLS (by element, vector), single and double
+        (0xff80_b400, 0x5f80_1000), // FMLA/FMLS (by element, scalar), single and double
+        (0xbfc0_b400, 0x0f00_1000), // FMLA/FMLS (by element, vector), half precision
+        (0xffc0_b400, 0x5f00_1000), // FMLA/FMLS (by element, scalar), half precision
+    ];
+    text.chunks_exact(4)
+        .enumerate()
+        .map(|(i, w)| (4 * i, u32::from_le_bytes([w[0], w[1], w[2], w[3]])))
+        .filter(|&(_, w)| PATTERNS.iter().any(|&(mask, value)| w & mask == value))
+        .collect()
+}
+
+#[test]
+fn the_fused_multiply_add_scan_finds_each_form() {
+    // Encodings as an assembler writes them (llvm-mc -triple=aarch64 -show-encoding).
+    let fused = [
+        0x1f42_0c20u32, // fmadd d0, d1, d2, d3
+        0x1f42_8c20,    // fmsub d0, d1, d2, d3
+        0x1f62_0c20,    // fnmadd d0, d1, d2, d3
+        0x1f62_8c20,    // fnmsub d0, d1, d2, d3
+        0x4e62_cc20,    // fmla v0.2d, v1.2d, v2.2d
+        0x4ee2_cc20,    // fmls v0.2d, v1.2d, v2.2d
+        0x4fc2_1020,    // fmla v0.2d, v1.2d, v2.d[0]
+        0x5fc2_1020,    // fmla d0, d1, v2.d[0]
+        0x4e22_cc20,    // fmla v0.4s, v1.4s, v2.4s
+        0x0fa2_5020,    // fmls v0.2s, v1.2s, v2.s[1]
+    ];
+    let plain = [
+        0x1e62_0820u32, // fmul d0, d1, d2
+        0x1e62_2820,    // fadd d0, d1, d2
+        0x1e62_3820,    // fsub d0, d1, d2
+        0x4e62_d420,    // fadd v0.2d, v1.2d, v2.2d
+        0x6e62_dc20,    // fmul v0.2d, v1.2d, v2.2d
+        0x4fc2_9020,    // fmul v0.2d, v1.2d, v2.d[0]
+        0x7fc2_9020,    // fmulx d0, d1, v2.d[0]
+        0x1e62_8820,    // fnmul d0, d1, d2
+        0x7ee2_d420,    // fabd d0, d1, d2
+        0xd65f_03c0,    // ret
+    ];
+    let bytes = |words: &[u32]| -> Vec<u8> { words.iter().flat_map(|w| w.to_le_bytes()).collect() };
+    assert_eq!(fused_multiply_adds(&bytes(&fused)).len(), fused.len());
+    assert!(fused_multiply_adds(&bytes(&plain)).is_empty());
+}
+
+#[test]
+fn fmi3_aarch64_library_fuses_no_multiply_add() {
+    for info in all_infos() {
+        let id = info.identifier;
+        let bytes = fmi3_library(id, "aarch64-linux", "so");
+        let elf = Elf::parse(&bytes).expect("an ELF file");
+        let mut words = 0;
+        for sh in &elf.section_headers {
+            let executable =
+                sh.sh_flags & u64::from(goblin::elf::section_header::SHF_EXECINSTR) != 0;
+            if !executable || sh.sh_type != goblin::elf::section_header::SHT_PROGBITS {
+                continue;
+            }
+            let range = sh.file_range().expect("a section in the file");
+            let found = fused_multiply_adds(&bytes[range]);
+            words += sh.sh_size / 4;
+            assert!(
+                found.is_empty(),
+                "{id}: aarch64-linux/{id}.so has {} fused multiply-adds (first at {:#x} of {}: {:#010x})",
+                found.len(),
+                sh.sh_addr + found[0].0 as u64,
+                elf.shdr_strtab.get_at(sh.sh_name).unwrap_or("?"),
+                found[0].1
+            );
+        }
+        assert!(words > 10_000, "{id}: only {words} instruction words");
+    }
+}
+
+/// The FMI 3.0 host compiled for the three platforms: gcc (x86_64 Linux), mingw-w64 (Windows,
+/// under Wine, from [`hosts`]'s folder with its bcryptprimitives stand-in), zig cc for aarch64
+/// Linux with glibc 2.17 (under qemu-aarch64 with the aarch64 glibc of libc6-arm64-cross).
+struct Hosts3 {
+    linux: PathBuf,
+    windows: PathBuf,
+    aarch64: PathBuf,
+    qemu: PathBuf,
+    sysroot: PathBuf,
+}
+
+fn hosts3() -> &'static Hosts3 {
+    static HOSTS: OnceLock<Hosts3> = OnceLock::new();
+    HOSTS.get_or_init(|| {
+        let dir = hosts().dir.clone();
+        let src = root().join("tests/host/fmu_host3.c");
+        let s = src.to_str().unwrap();
+        let linux = dir.join("fmu_host3");
+        let windows = dir.join("fmu_host3.exe");
+        let aarch64 = dir.join("fmu_host3-aarch64");
+        // As the FMI 2.0 host: -ffp-contract=off (see hosts()).
+        let cc = |cc: &str, pre: &[&str], out: &Path, post: &[&str], what: &str| {
+            let mut args = pre.to_vec();
+            args.extend(["-O2", "-Wall", "-ffp-contract=off", "-o", out.to_str().unwrap(), s]);
+            args.extend(post);
+            compile(cc, &args, what);
+        };
+        cc("gcc", &[], &linux, &["-ldl"], "Linux FMI 3.0 host");
+        let mingw = "x86_64-w64-mingw32-gcc";
+        cc(mingw, &["-static"], &windows, &[], "Windows FMI 3.0 host");
+        // zig from the build's own venv (.toolchains/, which `cargo run --release` creates).
+        let python = root().join(".toolchains/bin/python");
+        cc(
+            python.to_str().unwrap(),
+            &["-m", "ziglang", "cc", "-target", "aarch64-linux-gnu.2.17"],
+            &aarch64,
+            &["-ldl"],
+            "aarch64 FMI 3.0 host (zig cc)",
+        );
+        let path = std::env::var_os("PATH").unwrap_or_default();
+        let qemu = std::env::split_paths(&path)
+            .map(|d| d.join("qemu-aarch64"))
+            .find(|p| p.is_file())
+            .expect("qemu-aarch64 is needed (Debian package qemu-user; bash toolchains/install.sh)");
+        let sysroot = PathBuf::from("/usr/aarch64-linux-gnu");
+        assert!(
+            sysroot.join("lib/ld-linux-aarch64.so.1").is_file(),
+            "the aarch64 glibc is needed (Debian package libc6-arm64-cross; bash toolchains/install.sh)"
+        );
+        Hosts3 {
+            linux,
+            windows,
+            aarch64,
+            qemu,
+            sysroot,
+        }
+    })
+}
+
+#[test]
+fn fmi3_on_three_platforms_gives_the_fmi2_digests() {
+    let h = hosts();
+    let h3 = hosts3();
+    let infos = all_infos();
+    for (i, info) in infos.iter().enumerate() {
+        let id = info.identifier;
+        // The archives of the FMI 2.0 test above (every UR10e archive; the other robots'
+        // kinematics and plant).
+        if !id.starts_with("UR10e")
+            && !id.ends_with("_FK")
+            && !id.ends_with("_IK")
+            && !id.ends_with("_Dynamics")
+        {
+            continue;
+        }
+        let foreign = infos[(i + 1) % infos.len()];
+        let dir = target().join("platform-host").join("fmi3").join(id);
+        let lib = |platform: &str, ext: &str| {
+            let folder = dir.join(platform);
+            std::fs::create_dir_all(&folder).unwrap();
+            let path = folder.join(format!("{id}.{ext}"));
+            std::fs::write(&path, fmi3_library(id, platform, ext)).unwrap();
+            path
+        };
+        let x86 = lib("x86_64-linux", "so");
+        let arm = lib("aarch64-linux", "so");
+        let win = lib("x86_64-windows", "dll");
+        let plan_path = dir.join("plan3.txt");
+        std::fs::write(&plan_path, plan3(info, foreign)).unwrap();
+        // The FMI 2.0 archive's linux64 library, with the FMI 2.0 plan (a folder of its own:
+        // the FMI 2.0 test runs beside this one).
+        let (so2, _) = unpack(id, "unpacked-for-fmi3");
+        let plan2 = dir.join("plan2.txt");
+        std::fs::write(&plan2, plan(info, foreign)).unwrap();
+
+        // The four runs at once (qemu's emulation is the slow one).
+        let mut fmi2 = Command::new(&h.linux);
+        fmi2.arg(&so2).arg(&plan2);
+        let mut linux = Command::new(&h3.linux);
+        linux.arg(&x86).arg(&plan_path);
+        let mut wine = Command::new(&h.wine);
+        wine.arg(&h3.windows)
+            .current_dir(&h.dir)
+            .env("WINEPREFIX", h.dir.join("wine-prefix"))
+            .env("WINEDEBUG", "-all")
+            .env("WINEDLLOVERRIDES", "mscoree,mshtml=")
+            .arg(wine_path(&win))
+            .arg(wine_path(&plan_path));
+        let mut qemu = Command::new(&h3.qemu);
+        qemu.arg("-L")
+            .arg(&h3.sysroot)
+            .arg(&h3.aarch64)
+            .arg(&arm)
+            .arg(&plan_path);
+        let runs: Vec<_> = [
+            (fmi2, "FMI 2.0 linux64"),
+            (linux, "FMI 3.0 x86_64-linux"),
+            (wine, "FMI 3.0 x86_64-windows (Wine)"),
+            (qemu, "FMI 3.0 aarch64-linux (qemu-aarch64)"),
+        ]
+        .into_iter()
+        .map(|(mut cmd, what)| {
+            cmd.stdout(std::process::Stdio::piped())
+                .stderr(std::process::Stdio::piped());
+            (
+                cmd.spawn().unwrap_or_else(|e| panic!("{id} {what}: {e}")),
+                what,
+            )
+        })
+        .collect();
+        let outs: Vec<(String, &str)> = runs
+            .into_iter()
+            .map(|(child, what)| {
+                let out = child.wait_with_output().unwrap();
+                let stdout = String::from_utf8_lossy(&out.stdout).trim().to_string();
+                assert!(
+                    out.status.success(),
+                    "{id} {what}: {}\n{stdout}\n{}",
+                    out.status,
+                    String::from_utf8_lossy(&out.stderr)
+                );
+                (stdout, what)
+            })
+            .collect();
+        let digest = |s: &str| s.split_whitespace().nth(1).unwrap_or("").to_string();
+        let reference = digest(&outs[0].0);
+        assert!(reference.len() == 16, "{id}: {}", outs[0].0);
+        for (out, what) in &outs[1..] {
+            assert!(out.starts_with("digest "), "{id} {what}: {out}");
+            let calls: u64 = out.split_whitespace().nth(3).unwrap().parse().unwrap();
+            assert!(calls > 2000, "{id} {what}: {calls} calls");
+            assert_eq!(
+                digest(out),
+                reference,
+                "{id}: {what} gives other outputs than the FMI 2.0 archive ({out} against {})",
+                outs[0].0
+            );
+        }
+        // The three FMI 3.0 runs made the same calls.
+        assert_eq!(
+            outs[1].0, outs[2].0,
+            "{id}: x86_64-linux and x86_64-windows"
+        );
+        assert_eq!(outs[1].0, outs[3].0, "{id}: x86_64-linux and aarch64-linux");
+        println!("{id}: {} (FMI 2.0: {})", outs[1].0, outs[0].0);
     }
 }
