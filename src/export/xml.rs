@@ -36,7 +36,7 @@ pub fn used_units(info: &ModelInfo) -> Vec<&'static str> {
     units
 }
 
-type W = Writer<Cursor<Vec<u8>>>;
+pub(super) type W = Writer<Cursor<Vec<u8>>>;
 
 fn start<'a>(name: &'a str, attrs: &[(&str, &str)]) -> BytesStart<'a> {
     let mut e = BytesStart::new(name);
@@ -46,11 +46,11 @@ fn start<'a>(name: &'a str, attrs: &[(&str, &str)]) -> BytesStart<'a> {
     e
 }
 
-fn empty(w: &mut W, name: &str, attrs: &[(&str, &str)]) -> std::io::Result<()> {
+pub(super) fn empty(w: &mut W, name: &str, attrs: &[(&str, &str)]) -> std::io::Result<()> {
     w.write_event(Event::Empty(start(name, attrs)))
 }
 
-fn open(w: &mut W, name: &str, attrs: &[(&str, &str)]) -> std::io::Result<()> {
+pub(super) fn open(w: &mut W, name: &str, attrs: &[(&str, &str)]) -> std::io::Result<()> {
     w.write_event(Event::Start(start(name, attrs)))
 }
 
@@ -82,7 +82,7 @@ fn unknowns(
     close(w, list)
 }
 
-fn close(w: &mut W, name: &str) -> std::io::Result<()> {
+pub(super) fn close(w: &mut W, name: &str) -> std::io::Result<()> {
     w.write_event(Event::End(BytesEnd::new(name)))
 }
 
