@@ -72,6 +72,7 @@ class Setup:
     step_max: float = 0.0       # the plant's largest substep; 0 = 1 ms or the friction-safe one
     calibration: dict = None    # {FMU variable name: value} of a calibration, or None
     robot: str = 'UR10e'        # the e-Series arm: UR3e, UR5e, UR10e or UR16e
+    fmi: int = 2                # 2: fmu/*.fmu; 3: the FMI 3.0 archives fmu/fmi3/*.fmu (arrays)
 
     def fmu(self, model=None):
         """The identifier of one of this robot's FMUs (None = the whole robot)."""
@@ -117,7 +118,7 @@ def friction_stiffness(setup, q0):
     of the plant (its inertias, armature and payload): 1/s."""
     params = {k: v for k, v in calibration_set.expand_into(setup.plant_params(), {}).items()
               if k.startswith(('payload.', 'armature['))}
-    inv = Fmu(setup.fmu('InverseDynamics'), params)
+    inv = Fmu(setup.fmu('InverseDynamics'), params, fmi=setup.fmi)
     inv.set(vec('q'), q0)
     inv.start()
     M = inv.get([f'M[{i},{j}]' for i in range(1, 7) for j in range(1, 7)]).reshape(6, 6)
@@ -144,8 +145,8 @@ def start_state(setup):
     circle = {'period': setup.period}
     if setup.radius is not None:
         circle['radius'] = setup.radius
-    traj = Fmu(setup.fmu('CircleTrajectory'), circle).start()
-    ik = Fmu(setup.fmu('IK'))
+    traj = Fmu(setup.fmu('CircleTrajectory'), circle, fmi=setup.fmi).start()
+    ik = Fmu(setup.fmu('IK'), fmi=setup.fmi)
     ik.set(TRAJ_OUT, traj.get(TRAJ_OUT))
     ik.start()
     return traj, ik, ik.get(vec('q')), ik.get(vec('qd'))
@@ -159,9 +160,9 @@ def run(setup, full=True, progress=None):
     traj, ik, q0, qd0 = start_state(setup)
     step_max = plant_step_max(setup, q0)
     robot = Fmu(setup.fmu(), {**setup.plant_params(), 'q0': list(q0), 'qd0': list(qd0),
-                          'step_max': step_max}).start()
-    ctl = Fmu(setup.fmu('ComputedTorque'), setup.believed(setup.ctl_inertia)).start()
-    obs = Fmu(setup.fmu('MomentumObserver'), setup.observer_params())
+                          'step_max': step_max}, fmi=setup.fmi).start()
+    ctl = Fmu(setup.fmu('ComputedTorque'), setup.believed(setup.ctl_inertia), fmi=setup.fmi).start()
+    obs = Fmu(setup.fmu('MomentumObserver'), setup.observer_params(), fmi=setup.fmi)
     # The torque the detecting observer reads: a real arm's sensor, when calibrated.
     sense = ((lambda tau: calibration_set.sensed_torque(setup.calibration, tau))
              if setup.calibration and calibration_set.measurement(setup.calibration)

@@ -19,7 +19,9 @@ mismatch; the second run, with the pulse and those thresholds in the observer, g
 detection. Writes a CSV of every signal, three PNGs (joint tracking, Cartesian path,
 residuals) and prints the table of figures.
 
-    .venv/bin/python examples/circle_experiment.py [--robot UR5e] [--mismatch] [--out DIR]
+`--fmi 3` runs the same chain on the FMI 3.0 archives (fmu/fmi3/), the vectors as arrays.
+
+    .venv/bin/python examples/circle_experiment.py [--robot UR5e] [--fmi 3] [--mismatch] [--out DIR]
         [--pulse-joint 2] [--magnitude 20] [--start 2.0] [--end 2.5] [--margin 2]
 """
 
@@ -38,8 +40,8 @@ DECAY = 0.5  # s after the pulse during which the residual decays (K = 50: 25 ti
 
 
 def setup(mismatch, pulse_joint=2, magnitude=20.0, start=2.0, end=2.5, stop=5.0, calibration=None,
-          robot='UR10e'):
-    s = Setup(robot=robot, stop=stop, contact_joint=pulse_joint, contact_magnitude=magnitude,
+          robot='UR10e', fmi=2):
+    s = Setup(robot=robot, fmi=fmi, stop=stop, contact_joint=pulse_joint, contact_magnitude=magnitude,
               contact_onset=start, contact_duration=end - start, calibration=calibration)
     if mismatch:
         s.friction_scale, s.ctl_inertia, s.obs_inertia = 1.0, 1, 1
@@ -246,6 +248,8 @@ def main():
     ap = _cli.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--robot', default='UR10e', choices=['UR3e', 'UR5e', 'UR10e', 'UR16e'],
                     help='the e-Series arm whose FMUs run the experiment')
+    ap.add_argument('--fmi', type=int, default=2, choices=[2, 3],
+                    help='3: run the FMI 3.0 archives of fmu/fmi3/ (vectors and matrices as arrays)')
     ap.add_argument('--mismatch', action='store_true',
                     help='plant with friction on the published inertias; controller and observer on cylinders without friction')
     ap.add_argument('--pulse-joint', type=int, default=2, choices=range(1, 7))
@@ -267,13 +271,19 @@ def main():
         ap.error(f'the pulse must start at or after 0 s and end after its start (--start {args.start:g}, '
                  f'--end {args.end:g})')
     _cli.out_dir(args.out)
-    _cli.require_fmus(*chain.fmus(args.robot))
+    if args.fmi == 3:
+        for name in chain.fmus(args.robot):
+            _cli.fmu_path(name, os.path.join(_cli.ROOT, 'fmu', 'fmi3', name + '.fmu'))
+    else:
+        _cli.require_fmus(*chain.fmus(args.robot))
     calibration = None
     if args.calibration:
         calibration = calibration_set.load_or_exit(args.calibration, 'circle_experiment')
     from tqdm import tqdm
 
     name = ('mismatch' if args.mismatch else 'nominal') + ('_calibrated' if calibration else '')
+    if args.fmi == 3:
+        name += '_fmi3'
     if args.robot != 'UR10e':
         name = f'{args.robot}_{name}'
     n = int(round(args.stop / 1e-3))
@@ -287,7 +297,7 @@ def main():
 
     s, thresholds, floor, log = run(args.mismatch, args.margin, progress, pulse_joint=args.pulse_joint,
                                     magnitude=args.magnitude, start=args.start, end=args.end, stop=args.stop,
-                                    calibration=calibration, robot=args.robot)
+                                    calibration=calibration, robot=args.robot, fmi=args.fmi)
     bar.close()
     f = summary(s, thresholds, floor, log)
     prefix = os.path.join(args.out, f'circle_{name}')

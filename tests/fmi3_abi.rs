@@ -1,0 +1,765 @@
+//! The FMI 3.0 C ABI of the packaged FMI 3.0 libraries (`fmu/fmi3/<id>.fmu`,
+//! `binaries/x86_64-linux/<id>.so`), driven as a master would: the exports, the instantiation
+//! token, the state machines of FMI 3.0 sections 3 and 4 (a call in a wrong state is fmi3Error
+//! and leaves the instance terminated: values readable, FMU state restorable, fmi3Reset makes
+//! it usable again), nValues against the arrays' sizes, NaN and Inf refused, FMU-state round
+//! trips bit for bit, and every UR10e model giving the same bits through FMI 3.0 as through
+//! FMI 2.0 (its packaged `fmu/<id>.fmu`) for the same inputs, in Co-Simulation and in Model
+//! Exchange.
+
+mod common;
+
+use libc::{c_char, c_int, c_void, size_t};
+use std::ffi::{CStr, CString};
+use std::sync::Mutex;
+
+type Inst = *mut c_void;
+type LogCb = unsafe extern "C" fn(*mut c_void, c_int, *const c_char, *const c_char);
+
+const OK: c_int = 0;
+const ERROR: c_int = 3;
+
+const EXPORTS: &str = include_str!(concat!(env!("OUT_DIR"), "/fmi3_functions.txt"));
+
+/// One variable of the FMI 3.0 modelDescription.xml.
+#[derive(Clone, Debug)]
+struct Var3 {
+    name: String,
+    vr: u32,
+    ty: String,
+    causality: String,
+    variability: String,
+    dims: Vec<usize>,
+    start: Vec<String>,
+}
+
+impl Var3 {
+    fn len(&self) -> usize {
+        self.dims.iter().product()
+    }
+
+    /// The FMI 2.0 names of its elements, row-major.
+    fn fmi2_names(&self) -> Vec<String> {
+        match self.dims[..] {
+            [] => vec![self.name.clone()],
+            [n] => (1..=n).map(|i| format!("{}[{i}]", self.name)).collect(),
+            [r, c] => (1..=r)
+                .flat_map(|i| (1..=c).map(move |j| (i, j)))
+                .map(|(i, j)| format!("{}[{i},{j}]", self.name))
+                .collect(),
+            _ => unreachable!(),
+        }
+    }
+}
+
+struct Md3 {
+    token: String,
+    vars: Vec<Var3>,
+}
+
+fn parse(xml: &str) -> Md3 {
+    use quick_xml::events::Event;
+    let mut reader = quick_xml::Reader::from_str(xml);
+    let mut token = String::new();
+    let mut vars: Vec<Var3> = Vec::new();
+    let mut in_vars = false;
+    loop {
+        match reader.read_event().expect("well-formed XML") {
+            Event::Eof => break,
+            Event::Start(e) | Event::Empty(e) => {
+                let attr = |k: &str| {
+                    e.attributes()
+                        .flatten()
+                        .find(|a| a.key.as_ref() == k.as_bytes())
+                        .map(|a| a.unescape_value().unwrap().into_owned())
+                };
+                match e.name().as_ref() {
+                    b"fmiModelDescription" => token = attr("instantiationToken").unwrap(),
+                    b"ModelVariables" => in_vars = true,
+                    b"Dimension" => {
+                        let n: usize = attr("start").unwrap().parse().unwrap();
+                        vars.last_mut().unwrap().dims.push(n);
+                    }
+                    t @ (b"Float64" | b"Int32" | b"Boolean") if in_vars => vars.push(Var3 {
+                        name: attr("name").unwrap(),
+                        vr: attr("valueReference").unwrap().parse().unwrap(),
+                        ty: String::from_utf8(t.to_vec()).unwrap(),
+                        causality: attr("causality").unwrap_or_default(),
+                        variability: attr("variability").unwrap_or_default(),
+                        dims: Vec::new(),
+                        start: attr("start")
+                            .map(|s| s.split(' ').map(str::to_string).collect())
+                            .unwrap_or_default(),
+                    }),
+                    _ => {}
+                }
+            }
+            Event::End(e) if e.name().as_ref() == b"ModelVariables" => in_vars = false,
+            _ => {}
+        }
+    }
+    Md3 { token, vars }
+}
+
+/// The fmi3 functions these tests call.
+struct Api3 {
+    instantiate_cs: unsafe extern "C" fn(
+        *const c_char,
+        *const c_char,
+        *const c_char,
+        bool,
+        bool,
+        bool,
+        bool,
+        *const u32,
+        size_t,
+        *mut c_void,
+        Option<LogCb>,
+        *const c_void,
+    ) -> Inst,
+    instantiate_me: unsafe extern "C" fn(
+        *const c_char,
+        *const c_char,
+        *const c_char,
+        bool,
+        bool,
+        *mut c_void,
+        Option<LogCb>,
+    ) -> Inst,
+    free: unsafe extern "C" fn(Inst),
+    enter_init: unsafe extern "C" fn(Inst, bool, f64, f64, bool, f64) -> c_int,
+    exit_init: unsafe extern "C" fn(Inst) -> c_int,
+    enter_event_mode: unsafe extern "C" fn(Inst) -> c_int,
+    enter_step_mode: unsafe extern "C" fn(Inst) -> c_int,
+    enter_ctm: unsafe extern "C" fn(Inst) -> c_int,
+    terminate: unsafe extern "C" fn(Inst) -> c_int,
+    reset: unsafe extern "C" fn(Inst) -> c_int,
+    get_f64: unsafe extern "C" fn(Inst, *const u32, size_t, *mut f64, size_t) -> c_int,
+    set_f64: unsafe extern "C" fn(Inst, *const u32, size_t, *const f64, size_t) -> c_int,
+    get_i32: unsafe extern "C" fn(Inst, *const u32, size_t, *mut i32, size_t) -> c_int,
+    get_bool: unsafe extern "C" fn(Inst, *const u32, size_t, *mut u8, size_t) -> c_int,
+    get_f32: unsafe extern "C" fn(Inst, *const u32, size_t, *mut f32, size_t) -> c_int,
+    do_step:
+        unsafe extern "C" fn(Inst, f64, f64, bool, *mut u8, *mut u8, *mut u8, *mut f64) -> c_int,
+    update_discrete_states:
+        unsafe extern "C" fn(Inst, *mut u8, *mut u8, *mut u8, *mut u8, *mut u8, *mut f64) -> c_int,
+    get_fmu_state: unsafe extern "C" fn(Inst, *mut *mut c_void) -> c_int,
+    set_fmu_state: unsafe extern "C" fn(Inst, *mut c_void) -> c_int,
+    free_fmu_state: unsafe extern "C" fn(Inst, *mut *mut c_void) -> c_int,
+    state_size: unsafe extern "C" fn(Inst, *mut c_void, *mut size_t) -> c_int,
+    serialize: unsafe extern "C" fn(Inst, *mut c_void, *mut u8, size_t) -> c_int,
+    deserialize: unsafe extern "C" fn(Inst, *const u8, size_t, *mut *mut c_void) -> c_int,
+    n_states: unsafe extern "C" fn(Inst, *mut size_t) -> c_int,
+    get_states: unsafe extern "C" fn(Inst, *mut f64, size_t) -> c_int,
+    set_states: unsafe extern "C" fn(Inst, *const f64, size_t) -> c_int,
+    get_derivatives: unsafe extern "C" fn(Inst, *mut f64, size_t) -> c_int,
+    set_time: unsafe extern "C" fn(Inst, f64) -> c_int,
+    completed_integrator_step: unsafe extern "C" fn(Inst, bool, *mut u8, *mut u8) -> c_int,
+}
+
+struct Fmu3 {
+    id: String,
+    md: Md3,
+    so: Vec<u8>,
+    api: Api3,
+}
+
+unsafe fn sym<T: Copy>(h: *mut c_void, name: &str) -> T {
+    let c = CString::new(name).unwrap();
+    let p = libc::dlsym(h, c.as_ptr());
+    assert!(!p.is_null(), "the FMI 3.0 library does not export {name}");
+    std::mem::transmute_copy(&p)
+}
+
+fn load(id: &str) -> &'static Fmu3 {
+    static CACHE: Mutex<Vec<&'static Fmu3>> = Mutex::new(Vec::new());
+    let mut cache = CACHE.lock().unwrap_or_else(|p| p.into_inner());
+    if let Some(f) = cache.iter().find(|f| f.id == id) {
+        return f;
+    }
+    let archive = common::repo_root().join(format!("fmu/fmi3/{id}.fmu"));
+    let xml = common::read_from_archive(&archive, "modelDescription.xml");
+    let md = parse(std::str::from_utf8(&xml).unwrap());
+    let so = common::read_from_archive(&archive, &format!("binaries/x86_64-linux/{id}.so"));
+    let dir = std::env::temp_dir().join(format!("ur10e_fmi3_abi_{}_{id}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(format!("{id}.so"));
+    std::fs::write(&path, &so).unwrap();
+    let cpath = CString::new(path.to_str().unwrap()).unwrap();
+    // SAFETY: loading the FMU's library is the point of these tests.
+    let h = unsafe { libc::dlopen(cpath.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
+    assert!(!h.is_null(), "dlopen {}", path.display());
+    let _ = std::fs::remove_dir_all(&dir);
+    // SAFETY: each symbol has the signature of fmi3FunctionTypes.h declared in Api3.
+    let api = unsafe {
+        Api3 {
+            instantiate_cs: sym(h, "fmi3InstantiateCoSimulation"),
+            instantiate_me: sym(h, "fmi3InstantiateModelExchange"),
+            free: sym(h, "fmi3FreeInstance"),
+            enter_init: sym(h, "fmi3EnterInitializationMode"),
+            exit_init: sym(h, "fmi3ExitInitializationMode"),
+            enter_event_mode: sym(h, "fmi3EnterEventMode"),
+            enter_step_mode: sym(h, "fmi3EnterStepMode"),
+            enter_ctm: sym(h, "fmi3EnterContinuousTimeMode"),
+            terminate: sym(h, "fmi3Terminate"),
+            reset: sym(h, "fmi3Reset"),
+            get_f64: sym(h, "fmi3GetFloat64"),
+            set_f64: sym(h, "fmi3SetFloat64"),
+            get_i32: sym(h, "fmi3GetInt32"),
+            get_bool: sym(h, "fmi3GetBoolean"),
+            get_f32: sym(h, "fmi3GetFloat32"),
+            do_step: sym(h, "fmi3DoStep"),
+            update_discrete_states: sym(h, "fmi3UpdateDiscreteStates"),
+            get_fmu_state: sym(h, "fmi3GetFMUState"),
+            set_fmu_state: sym(h, "fmi3SetFMUState"),
+            free_fmu_state: sym(h, "fmi3FreeFMUState"),
+            state_size: sym(h, "fmi3SerializedFMUStateSize"),
+            serialize: sym(h, "fmi3SerializeFMUState"),
+            deserialize: sym(h, "fmi3DeserializeFMUState"),
+            n_states: sym(h, "fmi3GetNumberOfContinuousStates"),
+            get_states: sym(h, "fmi3GetContinuousStates"),
+            set_states: sym(h, "fmi3SetContinuousStates"),
+            get_derivatives: sym(h, "fmi3GetContinuousStateDerivatives"),
+            set_time: sym(h, "fmi3SetTime"),
+            completed_integrator_step: sym(h, "fmi3CompletedIntegratorStep"),
+        }
+    };
+    let f: &'static Fmu3 = Box::leak(Box::new(Fmu3 {
+        id: id.into(),
+        md,
+        so,
+        api,
+    }));
+    cache.push(f);
+    f
+}
+
+/// What the library logged, per instance (the instance environment points at one).
+struct Sink(Mutex<Vec<(c_int, String, String)>>);
+
+unsafe extern "C" fn record(
+    env: *mut c_void,
+    status: c_int,
+    cat: *const c_char,
+    msg: *const c_char,
+) {
+    let sink = &*(env as *const Sink);
+    let s = |p: *const c_char| CStr::from_ptr(p).to_string_lossy().into_owned();
+    sink.0.lock().unwrap().push((status, s(cat), s(msg)));
+}
+
+struct I3 {
+    f: &'static Fmu3,
+    c: Inst,
+    sink: Box<Sink>,
+}
+
+impl Drop for I3 {
+    fn drop(&mut self) {
+        if !self.c.is_null() {
+            unsafe { (self.f.api.free)(self.c) }
+        }
+    }
+}
+
+fn instantiate(f: &'static Fmu3, me: bool, event_mode: bool, token: Option<&str>) -> I3 {
+    let sink = Box::new(Sink(Mutex::new(Vec::new())));
+    let name = CString::new("fmi3 test").unwrap();
+    let token = CString::new(token.unwrap_or(&f.md.token)).unwrap();
+    let env = &*sink as *const Sink as *mut c_void;
+    let c = unsafe {
+        if me {
+            (f.api.instantiate_me)(
+                name.as_ptr(),
+                token.as_ptr(),
+                std::ptr::null(),
+                false,
+                false,
+                env,
+                Some(record),
+            )
+        } else {
+            (f.api.instantiate_cs)(
+                name.as_ptr(),
+                token.as_ptr(),
+                std::ptr::null(),
+                false,
+                false,
+                event_mode,
+                false,
+                std::ptr::null(),
+                0,
+                env,
+                Some(record),
+                std::ptr::null(),
+            )
+        }
+    };
+    I3 { f, c, sink }
+}
+
+impl I3 {
+    fn cs(id: &str) -> I3 {
+        let i = instantiate(load(id), false, false, None);
+        assert!(!i.c.is_null(), "{id}: {:?}", i.logs());
+        i
+    }
+
+    fn logs(&self) -> Vec<(c_int, String, String)> {
+        self.sink.0.lock().unwrap().clone()
+    }
+
+    fn last_error(&self) -> String {
+        self.logs()
+            .iter()
+            .rev()
+            .find(|l| l.0 == ERROR)
+            .map(|l| l.2.clone())
+            .unwrap_or_default()
+    }
+
+    fn var(&self, name: &str) -> &Var3 {
+        self.f.md.vars.iter().find(|v| v.name == name).unwrap()
+    }
+
+    fn init(&self) {
+        unsafe {
+            assert_eq!(
+                (self.f.api.enter_init)(self.c, false, 0.0, 0.0, false, 0.0),
+                OK
+            );
+            assert_eq!((self.f.api.exit_init)(self.c), OK, "{:?}", self.logs());
+        }
+    }
+
+    fn get(&self, vrs: &[u32], n: usize) -> (c_int, Vec<f64>) {
+        let mut out = vec![0.0; n];
+        let s =
+            unsafe { (self.f.api.get_f64)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), n) };
+        (s, out)
+    }
+
+    fn set(&self, vrs: &[u32], x: &[f64]) -> c_int {
+        unsafe { (self.f.api.set_f64)(self.c, vrs.as_ptr(), vrs.len(), x.as_ptr(), x.len()) }
+    }
+
+    fn step(&self, t: f64, h: f64) -> (c_int, f64) {
+        let (mut e, mut term, mut early, mut last) = (7u8, 7u8, 7u8, f64::NAN);
+        let s = unsafe {
+            (self.f.api.do_step)(
+                self.c, t, h, false, &mut e, &mut term, &mut early, &mut last,
+            )
+        };
+        if s == OK {
+            assert_eq!((e, term, early), (0, 0, 0));
+        }
+        (s, last)
+    }
+
+    fn update(&self) -> (c_int, Option<f64>) {
+        let (mut a, mut b, mut c, mut d, mut def, mut t) = (0u8, 0u8, 0u8, 0u8, 0u8, 0.0);
+        let s = unsafe {
+            (self.f.api.update_discrete_states)(
+                self.c, &mut a, &mut b, &mut c, &mut d, &mut def, &mut t,
+            )
+        };
+        (s, (def != 0).then_some(t))
+    }
+}
+
+const UR10E: [&str; 8] = [
+    "UR10e_FK",
+    "UR10e_IK",
+    "UR10e_InverseDynamics",
+    "UR10e_Dynamics",
+    "UR10e_MomentumObserver",
+    "UR10e_ComputedTorque",
+    "UR10e_CircleTrajectory",
+    "UR10e",
+];
+
+#[test]
+fn the_library_exports_exactly_the_fmi3_functions() {
+    let f = load("UR10e_FK");
+    let elf = goblin::elf::Elf::parse(&f.so).unwrap();
+    let mut exported: Vec<&str> = elf
+        .dynsyms
+        .iter()
+        .filter(|s| s.st_value != 0 && s.st_bind() == goblin::elf::sym::STB_GLOBAL)
+        .filter_map(|s| elf.dynstrtab.get_at(s.st_name))
+        .collect();
+    exported.sort_unstable();
+    let mut want: Vec<&str> = EXPORTS.lines().collect();
+    want.sort_unstable();
+    assert_eq!(want.len(), 75);
+    assert_eq!(exported, want);
+}
+
+#[test]
+fn each_archive_accepts_its_own_token_only() {
+    let fk = load("UR10e_FK");
+    let ik = load("UR10e_IK");
+    let wrong = instantiate(fk, false, false, Some(&ik.md.token));
+    assert!(wrong.c.is_null());
+    assert!(
+        wrong.last_error().contains("instantiation token"),
+        "{:?}",
+        wrong.logs()
+    );
+    let fmi2_guid = common::fmu("UR10e_FK").md.guid.clone();
+    assert!(instantiate(fk, false, false, Some(&fmi2_guid)).c.is_null());
+    assert!(instantiate(fk, true, false, Some(&ik.md.token)).c.is_null());
+    assert!(!I3::cs("UR10e_FK").c.is_null());
+}
+
+#[test]
+fn arrays_have_their_shapes_and_nvalues_must_match() {
+    let i = I3::cs("UR10e_FK");
+    i.init();
+    let (q, r, j) = (i.var("q").clone(), i.var("R").clone(), i.var("J").clone());
+    assert_eq!(
+        (q.dims.clone(), r.dims.clone(), j.dims.clone()),
+        (vec![6], vec![3, 3], vec![6, 6])
+    );
+    assert_eq!(
+        (q.variability.as_str(), r.causality.as_str()),
+        ("continuous", "output")
+    );
+    // time, q and R in one call: 1 + 6 + 9 values.
+    let (s, v) = i.get(&[0, q.vr, r.vr], 16);
+    assert_eq!(s, OK);
+    assert_eq!(v[0], 0.0);
+    let start: Vec<f64> = q.start.iter().map(|x| x.parse().unwrap()).collect();
+    assert_eq!(common::bits(&v[1..7]), common::bits(&start));
+    // (R's and J's row-major order against FMI 2.0's R[i,j]: fmi3_matches_fmi2_*.)
+    assert_eq!(i.get(&[j.vr], 36).0, OK);
+    for n in [35, 37, 0] {
+        let i = I3::cs("UR10e_FK");
+        i.init();
+        assert_eq!(i.get(&[j.vr], n).0, ERROR, "nValues = {n}");
+        assert!(i.last_error().contains("nValues"), "{:?}", i.logs());
+    }
+    let i = I3::cs("UR10e_FK");
+    i.init();
+    assert_eq!(i.set(&[q.vr], &[0.0; 5]), ERROR);
+    let i = I3::cs("UR10e_FK");
+    i.init();
+    // A Float64 get of an Int32/none value reference, an unknown one, a Float32 get.
+    assert_eq!(i.get(&[99_999], 1).0, ERROR);
+    assert!(
+        i.last_error().contains("not a Float64 variable"),
+        "{:?}",
+        i.logs()
+    );
+    let i = I3::cs("UR10e_FK");
+    i.init();
+    let mut x = [0f32; 1];
+    let s = unsafe { (i.f.api.get_f32)(i.c, &q.vr, 1, x.as_mut_ptr(), 1) };
+    assert_eq!(s, ERROR);
+    assert!(i.last_error().contains("Float32"), "{:?}", i.logs());
+}
+
+#[test]
+fn nan_and_inf_are_refused_and_nothing_is_applied() {
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        let i = I3::cs("UR10e_Dynamics");
+        i.init();
+        let tau = i.var("tau").clone();
+        let mut x = [1.0; 6];
+        x[3] = bad;
+        assert_eq!(i.set(&[tau.vr], &x), ERROR);
+        assert!(i.last_error().contains("not finite"), "{:?}", i.logs());
+        // Terminated after the error (FMI 3.0, 2.3.1): values stay readable, nothing applied.
+        let (s, v) = i.get(&[tau.vr], 6);
+        assert_eq!(s, OK);
+        assert_eq!(v, vec![0.0; 6]);
+    }
+}
+
+#[test]
+fn the_state_machine_refuses_calls_out_of_state_and_an_error_terminates() {
+    let f = load("UR10e_Dynamics");
+    let i = I3::cs("UR10e_Dynamics");
+    let q = i.var("q").clone();
+    // Before initialization: no step, no get of outputs.
+    assert_eq!(i.step(0.0, 1e-3).0, ERROR);
+    assert!(i.last_error().contains("not allowed"), "{:?}", i.logs());
+    // Terminated now: a step and a set are refused, a get is allowed, fmi3Reset revives it.
+    assert_eq!(i.step(0.0, 1e-3).0, ERROR);
+    assert_eq!(i.get(&[q.vr], 6).0, OK);
+    assert_eq!(unsafe { (f.api.reset)(i.c) }, OK);
+    i.init();
+    assert_eq!(i.step(0.0, 1e-3), (OK, 1e-3));
+    // Event mode without eventModeUsed: refused.
+    assert_eq!(unsafe { (f.api.enter_event_mode)(i.c) }, ERROR);
+    // Model Exchange functions on a Co-Simulation instance: refused with the reason.
+    let i = I3::cs("UR10e_Dynamics");
+    i.init();
+    assert_eq!(unsafe { (f.api.enter_ctm)(i.c) }, ERROR);
+    assert!(
+        i.last_error().contains("Model Exchange function"),
+        "{:?}",
+        i.logs()
+    );
+    // Initialization twice, exit without enter.
+    let i = I3::cs("UR10e_Dynamics");
+    assert_eq!(unsafe { (f.api.exit_init)(i.c) }, ERROR);
+    let i = I3::cs("UR10e_Dynamics");
+    i.init();
+    assert_eq!(
+        unsafe { (f.api.enter_init)(i.c, false, 0.0, 0.0, false, 0.0) },
+        ERROR
+    );
+    // Terminate, then no more steps.
+    let i = I3::cs("UR10e_Dynamics");
+    i.init();
+    assert_eq!(unsafe { (f.api.terminate)(i.c) }, OK);
+    assert_eq!(i.step(0.0, 1e-3).0, ERROR);
+    // A wrong communication point.
+    let i = I3::cs("UR10e_Dynamics");
+    i.init();
+    assert_eq!(i.step(0.5, 1e-3).0, ERROR);
+    assert!(
+        i.last_error().contains("communication point"),
+        "{:?}",
+        i.logs()
+    );
+}
+
+#[test]
+fn co_simulation_event_mode_follows_the_standard() {
+    let f = load("UR10e");
+    let i = instantiate(f, false, true, None);
+    assert!(!i.c.is_null());
+    i.init();
+    // Initialization ends in event mode: no step there.
+    let (s, _) = i.update();
+    assert_eq!(s, OK);
+    assert_eq!(unsafe { (f.api.enter_step_mode)(i.c) }, OK);
+    let mut t = 0.0;
+    for k in 0..5 {
+        assert_eq!(i.step(t, 1e-3).0, OK);
+        t += 1e-3;
+        if k % 2 == 0 {
+            assert_eq!(unsafe { (f.api.enter_event_mode)(i.c) }, OK);
+            assert_eq!(i.update().0, OK);
+            assert_eq!(unsafe { (f.api.enter_step_mode)(i.c) }, OK);
+        }
+    }
+    let i = instantiate(f, false, true, None);
+    i.init();
+    assert_eq!(i.step(0.0, 1e-3).0, ERROR, "a step in event mode");
+}
+
+#[test]
+fn fmu_state_round_trips_are_bit_identical() {
+    let f = load("UR10e");
+    let i = I3::cs("UR10e");
+    i.init();
+    let tau = i.var("tau").clone();
+    let outs: Vec<Var3> =
+        f.md.vars
+            .iter()
+            .filter(|v| v.causality == "output" && v.ty == "Float64")
+            .cloned()
+            .collect();
+    let vrs: Vec<u32> = outs.iter().map(|v| v.vr).collect();
+    let n: usize = outs.iter().map(Var3::len).sum();
+    let run = |t0: f64| {
+        let mut t = t0;
+        for k in 0..20 {
+            let x: Vec<f64> = (0..6)
+                .map(|j| 10.0 * ((k * 6 + j) as f64 * 0.1).sin())
+                .collect();
+            assert_eq!(i.set(&[tau.vr], &x), OK);
+            assert_eq!(i.step(t, 1e-3).0, OK);
+            t += 1e-3;
+        }
+        let (s, v) = i.get(&vrs, n);
+        assert_eq!(s, OK);
+        common::bits(&v)
+    };
+    run(0.0);
+    let mut st: *mut c_void = std::ptr::null_mut();
+    assert_eq!(unsafe { (f.api.get_fmu_state)(i.c, &mut st) }, OK);
+    let first = run(0.02);
+    assert_eq!(unsafe { (f.api.set_fmu_state)(i.c, st) }, OK);
+    assert_eq!(run(0.02), first);
+    // Serialized, deserialized (into a second instance too), restored: the same bits.
+    let mut size = 0;
+    assert_eq!(unsafe { (f.api.state_size)(i.c, st, &mut size) }, OK);
+    let mut bytes = vec![0u8; size];
+    assert_eq!(
+        unsafe { (f.api.serialize)(i.c, st, bytes.as_mut_ptr(), size) },
+        OK
+    );
+    let j = I3::cs("UR10e");
+    let mut st2: *mut c_void = std::ptr::null_mut();
+    assert_eq!(
+        unsafe { (f.api.deserialize)(j.c, bytes.as_ptr(), size, &mut st2) },
+        OK
+    );
+    assert_eq!(unsafe { (f.api.set_fmu_state)(j.c, st2) }, OK);
+    let mut t = 0.02;
+    for k in 0..20 {
+        let x: Vec<f64> = (0..6)
+            .map(|jj| 10.0 * ((k * 6 + jj) as f64 * 0.1).sin())
+            .collect();
+        assert_eq!(j.set(&[tau.vr], &x), OK);
+        assert_eq!(j.step(t, 1e-3).0, OK);
+        t += 1e-3;
+    }
+    assert_eq!(common::bits(&j.get(&vrs, n).1), first);
+    // A corrupted state is refused on decode.
+    bytes[size / 2] ^= 0x55;
+    let mut st3: *mut c_void = std::ptr::null_mut();
+    assert_eq!(
+        unsafe { (f.api.deserialize)(j.c, bytes.as_ptr(), size, &mut st3) },
+        ERROR
+    );
+    unsafe {
+        assert_eq!((f.api.free_fmu_state)(i.c, &mut st), OK);
+        assert!(st.is_null());
+    }
+}
+
+/// Every Float64/Int32/Boolean output of `v3` through FMI 3.0 and the same elements through
+/// FMI 2.0, as bits.
+fn outputs(i3: &I3, i2: &common::Instance) -> (Vec<u64>, Vec<u64>) {
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    for v in i3.f.md.vars.iter().filter(|v| v.causality == "output") {
+        let names = v.fmi2_names();
+        let n = v.len();
+        match v.ty.as_str() {
+            "Float64" => {
+                let (s, x) = i3.get(&[v.vr], n);
+                assert_eq!(s, OK, "{}", v.name);
+                a.extend(common::bits(&x));
+                b.extend(common::bits(&i2.real(&names)));
+            }
+            "Int32" => {
+                let mut x = vec![0i32; n];
+                let s = unsafe { (i3.f.api.get_i32)(i3.c, &v.vr, 1, x.as_mut_ptr(), n) };
+                assert_eq!(s, OK);
+                a.extend(x.iter().map(|&x| x as u64));
+                b.extend(i2.integer(&names).iter().map(|&x| x as u64));
+            }
+            _ => {
+                let mut x = vec![0u8; n];
+                let s = unsafe { (i3.f.api.get_bool)(i3.c, &v.vr, 1, x.as_mut_ptr(), n) };
+                assert_eq!(s, OK);
+                a.extend(x.iter().map(|&x| x as u64));
+                let (_, y) = i2.get_boolean_vr(&i2.vrs(&names));
+                b.extend(y.iter().map(|&x| x as u64));
+            }
+        }
+    }
+    (a, b)
+}
+
+/// The same inputs (start values plus small sinusoids, every element) into both versions.
+fn drive(i3: &I3, i2: &common::Instance, k: usize) {
+    for v in
+        i3.f.md
+            .vars
+            .iter()
+            .filter(|v| v.causality == "input" && v.ty == "Float64")
+    {
+        let x: Vec<f64> = v
+            .start
+            .iter()
+            .enumerate()
+            .map(|(e, s)| s.parse::<f64>().unwrap() + 0.05 * ((k * 7 + e) as f64 * 0.3).sin())
+            .collect();
+        assert_eq!(i3.set(&[v.vr], &x), OK, "{}: {:?}", v.name, i3.logs());
+        assert_eq!(i2.set_real(&v.fmi2_names(), &x), 0, "{}", v.name);
+    }
+}
+
+#[test]
+fn fmi3_matches_fmi2_bit_for_bit_in_co_simulation() {
+    for id in UR10E {
+        let i3 = I3::cs(id);
+        let i2 = common::Instance::new(common::fmu(id));
+        i3.init();
+        i2.init();
+        let mut t = 0.0;
+        for k in 0..40 {
+            drive(&i3, &i2, k);
+            let (a, b) = outputs(&i3, &i2);
+            assert_eq!(a, b, "{id} at step {k}");
+            assert_eq!(i3.step(t, 1e-3), (OK, t + 1e-3));
+            assert_eq!(i2.step(t, 1e-3), 0);
+            t += 1e-3;
+        }
+        let (a, b) = outputs(&i3, &i2);
+        assert!(!a.is_empty());
+        assert_eq!(a, b, "{id} at the end");
+    }
+}
+
+#[test]
+fn fmi3_matches_fmi2_bit_for_bit_in_model_exchange() {
+    for id in ["UR10e_Dynamics", "UR10e", "UR10e_MomentumObserver"] {
+        let f = load(id);
+        let i3 = instantiate(f, true, false, None);
+        assert!(!i3.c.is_null());
+        let i2 = common::Instance::me(common::fmu(id));
+        i3.init();
+        let e2 = i2.init_me_at(0.0);
+        let (s, next3) = i3.update();
+        assert_eq!(s, OK);
+        let next2 = (e2.next_event_time_defined != 0).then_some(e2.next_event_time);
+        assert_eq!(next3.map(f64::to_bits), next2.map(f64::to_bits), "{id}");
+        // (init_me_at has taken FMI 2.0 into continuous-time mode.)
+        unsafe { assert_eq!((f.api.enter_ctm)(i3.c), OK) };
+        let mut n = 0;
+        unsafe { assert_eq!((f.api.n_states)(i3.c, &mut n), OK) };
+        assert_eq!(n, common::state_count(id));
+        // Explicit Euler with h = 1e-4 on both, the same calls.
+        let mut x = vec![0.0; n];
+        unsafe { assert_eq!((f.api.get_states)(i3.c, x.as_mut_ptr(), n), OK) };
+        assert_eq!(common::bits(&x), common::bits(&i2.states().1));
+        let h = 1e-4;
+        for k in 1..=30 {
+            drive(&i3, &i2, k);
+            let mut dx = vec![0.0; n];
+            unsafe { assert_eq!((f.api.get_derivatives)(i3.c, dx.as_mut_ptr(), n), OK) };
+            assert_eq!(
+                common::bits(&dx),
+                common::bits(&i2.derivatives().1),
+                "{id} {k}"
+            );
+            for (x, d) in x.iter_mut().zip(&dx) {
+                *x += h * d;
+            }
+            let t = k as f64 * h;
+            unsafe {
+                assert_eq!((f.api.set_time)(i3.c, t), OK);
+                assert_eq!((f.api.set_states)(i3.c, x.as_ptr(), n), OK);
+                let (mut ev, mut term) = (0u8, 0u8);
+                assert_eq!(
+                    (f.api.completed_integrator_step)(i3.c, true, &mut ev, &mut term),
+                    OK
+                );
+            }
+            assert_eq!(i2.set_time(t), 0);
+            assert_eq!(i2.set_states(&x), 0);
+            assert_eq!(i2.completed_integrator_step().0, 0);
+            let (a, b) = outputs(&i3, &i2);
+            assert_eq!(a, b, "{id} at t = {t}");
+        }
+        // A time event where FMI 2.0 has one.
+        if next3.is_some() {
+            unsafe { assert_eq!((f.api.enter_event_mode)(i3.c), OK) };
+            assert_eq!(i2.enter_event_mode(), 0);
+            let (s, n3) = i3.update();
+            let (s2, e2) = i2.new_discrete_states();
+            assert_eq!((s, s2), (OK, 0));
+            let n2 = (e2.next_event_time_defined != 0).then_some(e2.next_event_time);
+            assert_eq!(n3.map(f64::to_bits), n2.map(f64::to_bits));
+            let (a, b) = outputs(&i3, &i2);
+            assert_eq!(a, b, "{id} after the event");
+        }
+    }
+}
