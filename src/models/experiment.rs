@@ -393,7 +393,7 @@ impl<A: Arm> CollisionExperiment<A> {
     }
 
     /// The continuous outputs: joint state and acceleration under the torques `contact`
-    /// included, TCP pose, tracking error.
+    /// included, TCP pose, tracking error; and the first alarm so far.
     fn write_state(&mut self, v: &mut Values, contact: &Vector6<f64>) {
         let l = &declared::<A>().1;
         let (q, qd) = (self.plant.state.q, self.plant.state.qd);
@@ -413,6 +413,8 @@ impl<A: Arm> CollisionExperiment<A> {
             .sum::<f64>()
             .sqrt();
         v.set_scalar(l.tracking_error, e);
+        v.set_scalar(l.first_alarm_time, self.first_alarm_time);
+        v.set_scalar(l.first_alarm_joint, self.first_alarm_joint as f64);
     }
 
     /// Remember the first point with the collision flag up.
@@ -421,9 +423,9 @@ impl<A: Arm> CollisionExperiment<A> {
         if self.first_alarm_time < 0.0 && v.scalar(l.detection.collision) != 0.0 {
             self.first_alarm_time = point;
             self.first_alarm_joint = v.int(l.detection.joint);
+            v.set_scalar(l.first_alarm_time, self.first_alarm_time);
+            v.set_scalar(l.first_alarm_joint, self.first_alarm_joint as f64);
         }
-        v.set_scalar(l.first_alarm_time, self.first_alarm_time);
-        v.set_scalar(l.first_alarm_joint, self.first_alarm_joint as f64);
     }
 
     /// Leave the current point (`t`, evaluated) for an interval `h`.
@@ -869,6 +871,27 @@ mod tests {
         assert_eq!(bits(&snapshot(&e)), bits(&snapshot(&f)));
         assert_eq!(e.get("first_alarm_time"), f.get("first_alarm_time"));
         assert!(f.m.load(&f.v, &words[..words.len() - 1]).is_none());
+    }
+
+    #[test]
+    fn model_exchange_holds_the_chain_between_events() {
+        let mut e = Run::<CollisionExperiment>::new(&[]);
+        e.m.model_exchange();
+        e.start();
+        // Before the first event: the start state, no alarm yet.
+        assert_eq!(e.get("first_alarm_time"), -1.0);
+        assert_eq!(e.vec6("tau"), [0.0; 6]);
+        e.m.sample(&mut e.v, 0.0, 1e-3, &mut NoLog).unwrap();
+        let tau = e.vec6("tau");
+        assert!(tau.iter().any(|t| t.abs() > 1.0), "{tau:?}");
+        // The same torque as the Co-Simulation model's first point.
+        let mut cs = experiment(&[]);
+        cs.eval();
+        assert_eq!(cs.vec6("tau"), tau);
+        let mut dx = [0.0; 12];
+        assert!(e.m.derivatives(&e.v, &mut dx));
+        assert_eq!(dx[..6], cs.vec6("qd"));
+        assert_eq!(dx[6..], cs.vec6("qdd"));
     }
 
     #[test]
