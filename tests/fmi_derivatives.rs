@@ -137,7 +137,8 @@ fn lists(i: &Instance, me: bool) -> (Vec<u32>, Vec<u32>) {
 }
 
 /// An instance (CS or ME, initialized; ME in continuous-time mode) at a random point near the
-/// defaults: Real inputs moved by up to 0.3 within their ranges, states by up to 0.3.
+/// defaults: Real inputs moved within their ranges (FK's by up to 0.5, the rest by 0.02),
+/// states by up to 0.3, after parameters that make every dependency show.
 fn at_random_point(id: &str, me: bool, rng: &mut Rng) -> Instance {
     let f = fmu(id);
     let i = if me {
@@ -146,12 +147,19 @@ fn at_random_point(id: &str, me: bool, rng: &mut Rng) -> Instance {
         Instance::new(f)
     };
     // The parameters that decide which dependencies show: a tool offset (else the flange
-    // position does not move with q6), a tilted gravity (else nothing depends on joint 1).
+    // position does not move with q6), a tilted gravity (else nothing depends on joint 1), a
+    // payload off the flange axis (else M[5,6] = 0), friction (else no torque on its own
+    // joint's speed where inertia gives none).
     for v in &f.md.vars {
-        let x = if v.name.starts_with("tcp.") {
+        let x = if v.name.starts_with("tcp.") || v.name.starts_with("payload.com") {
             0.1 * rng.next()
         } else if v.name == "gravity[1]" || v.name == "gravity[2]" {
             2.0 * rng.next()
+        } else if v.name == "payload.mass" {
+            1.0 + 0.5 * rng.next()
+        } else if v.name.starts_with("friction.viscous") {
+            // (small: no stiffness warning)
+            0.1 + 0.05 * rng.next()
         } else {
             continue;
         };
@@ -178,19 +186,16 @@ fn move_point(i: &Instance, me: bool, rng: &mut Rng) {
         .iter()
         .map(|v| {
             let x0: f64 = v.start.as_deref().unwrap_or("0").parse().unwrap();
-            // Joint angles and speeds far, targets near (an IK target stays reachable).
-            let scale = if v.name.starts_with("q[") || v.name.starts_with("qd[") {
-                0.5
-            } else {
-                0.05
-            };
+            // FK's joints far; elsewhere near the defaults (an IK target stays reachable, the
+            // controller's torques within their limits).
+            let far = i.fmu.id.ends_with("_FK");
+            let scale = if far { 0.5 } else { 0.02 };
             (x0 + scale * rng.next()).clamp(v.min.unwrap_or(f64::MIN), v.max.unwrap_or(f64::MAX))
         })
         .collect();
     i.expect_ok(i.set_real_vr(&vrs, &xs), "inputs");
-    if me && state_count(&i.fmu.id.replacen(robot_of(&i.fmu.id), "UR10e", 1)) > 0 {
-        let (st, mut x) = i.states();
-        assert_eq!(st, OK);
+    if me && !structure(i.fmu).states.is_empty() {
+        let mut x = states_of(i);
         for x in x.iter_mut() {
             *x += 0.3 * rng.next();
         }
@@ -198,8 +203,12 @@ fn move_point(i: &Instance, me: bool, rng: &mut Rng) {
     }
 }
 
-fn robot_of(id: &str) -> &'static str {
-    ROBOTS.iter().find(|r| id.starts_with(*r)).copied().unwrap()
+/// fmi2GetContinuousStates of every robot's plant (the count from the XML).
+fn states_of(i: &Instance) -> Vec<f64> {
+    let mut x = vec![0.0; structure(i.fmu).states.len()];
+    let st = unsafe { (i.fmu.api.get_continuous_states)(i.c, x.as_mut_ptr(), x.len()) };
+    assert_eq!(st, OK, "{}: {:?}", i.fmu.id, i.logs());
+    x
 }
 
 /// The values of `unknowns` with the known `k` (an input or, in ME, a state) moved by `dx`.
@@ -210,7 +219,7 @@ fn outputs_with(i: &Instance, unknowns: &[u32], k: u32, dx: f64, states: &[u32])
         y
     };
     if let Some(s) = states.iter().position(|&s| s == k) {
-        let (_, x0) = i.states();
+        let x0 = states_of(i);
         let mut x = x0.clone();
         x[s] += dx;
         i.expect_ok(i.set_states(&x), "state");
@@ -240,9 +249,9 @@ fn jacobians(
         assert_eq!(st, OK, "{}: {:?}", i.fmu.id, i.logs());
         exact.push(col);
         let (_, x) = if states.contains(&k) {
-            let (st, x) = i.states();
+            let x = states_of(i);
             let s = states.iter().position(|&s| s == k).unwrap();
-            (st, vec![x[s]])
+            (OK, vec![x[s]])
         } else {
             i.get_real_vr(&[k])
         };

@@ -266,26 +266,6 @@ pub fn home() -> [f64; 6] {
     Q_HOME
 }
 
-/// The TCP position outputs `x, y, z` (base frame).
-/// `states`: the continuous states it depends on (Model Exchange), besides the inputs
-/// `depends`.
-pub fn declare_position(
-    b: &mut Builder,
-    depends: &[Group],
-    states: &[Group],
-    init_depends: &[Group],
-) -> [Group; 3] {
-    ["x", "y", "z"].map(|c| {
-        b.output(c, Shape::Scalar)
-            .unit("m")
-            .desc(&format!("TCP position {c} in the base frame"))
-            .depends(depends)
-            .depends_on_states(states)
-            .init_depends(init_depends)
-            .add()
-    })
-}
-
 /// The TCP orientation outputs `quat.w, quat.x, quat.y, quat.z` (canonical unit quaternion).
 pub fn declare_quaternion(
     b: &mut Builder,

@@ -52,14 +52,22 @@ fn declared<A: Arm>() -> &'static (ModelInfo, Layout) {
             .output("M", Shape::Matrix(6, 6))
             .unit("kg.m2")
             .desc("Joint-space inertia matrix M(q), symmetric positive definite")
-            .depends(&[q_wrist])
+            // M[i, j] on q[k] for k > min(i, j) only (M[6,6] is constant).
+            .depends_each(|e| {
+                let m = (e / 6).min(e % 6) as u32 + 1;
+                if m == 6 { vec![] } else { vec![Group { first: q.first + m, len: 6 - m }] }
+            })
             .init_depends(&inertial)
             .add();
         let coriolis = b
             .output("c", J6)
             .unit("N.m")
             .desc("Coriolis and centrifugal torques C(q, qd) qd")
-            .depends(&[q_wrist, qd])
+            // (c[6] not on qd[6]: M does not depend on q[6] and M[6,6] is constant, so no
+            // Christoffel symbol of joint 6 with itself.)
+            .depends_each(|e| {
+                if e == 5 { vec![q_wrist, Group { first: qd.first, len: 5 }] } else { vec![q_wrist, qd] }
+            })
             .init_depends(&inertial)
             .add();
         let gravity = b

@@ -253,6 +253,10 @@ mod sparsity {
             if v.name == "payload.mass" {
                 values.set(v.vr, 1.0 + 0.5 * rng.next());
             }
+            // Friction (else no torque depends on its own joint's speed where inertia does not).
+            if v.name.starts_with("friction.viscous") || v.name.starts_with("friction.coulomb") {
+                values.set(v.vr, 1.0 + 0.5 * rng.next());
+            }
         }
         let mut m = M::new(&values);
         if me {

@@ -4,13 +4,11 @@
 //! communication points, on the plant's own joint state.
 
 use super::arm::{text, Arm, Ur10e};
-use super::common::{
-    declare_position, declare_quaternion, set_position, set_quaternion, ToolParams,
-};
+use super::common::{declare_quaternion, set_position, set_quaternion, ToolParams};
 use super::jacobian::Jacobian;
 use super::observer::{ObserverCore, ObserverOutputs, ObserverParams, OBSERVER_DOC};
 use super::plant::{Plant, PlantInputs, PlantOutputs, PLANT_DOC};
-use super::variables::{Builder, Group, ModelInfo, Values};
+use super::variables::{Builder, Group, ModelInfo, Shape, Values};
 use super::{Log, Model};
 use crate::robot::fk::tcp;
 use crate::robot::jacobian::TcpKinematics;
@@ -38,7 +36,17 @@ fn declared<A: Arm>() -> &'static (ModelInfo, Layout) {
         let outputs = PlantOutputs::declare(&mut b, &inputs);
         let mut pose_init = vec![inputs.q0];
         pose_init.extend_from_slice(&tool.all);
-        let pos = declare_position(&mut b, &[], &[outputs.q], &pose_init);
+        // The TCP position on the state q; z not on q[1] (joint 1 turns about the vertical).
+        let q = outputs.q;
+        let pos = ["x", "y", "z"].map(|c| {
+            let states = if c == "z" { Group { first: q.at(1), len: 5 } } else { q };
+            b.output(c, Shape::Scalar)
+                .unit("m")
+                .desc(&format!("TCP position {c} in the base frame"))
+                .depends_on_states(&[states])
+                .init_depends(&pose_init)
+                .add()
+        });
         let quat = declare_quaternion(&mut b, &[], &[outputs.q], &pose_init);
         let detection = ObserverOutputs::declare(&mut b, &[]);
         b.default_tolerance(1e-8);

@@ -51,7 +51,7 @@ def _lists(md, me):
 
 def _start(identifier, me, rng):
     """An fmpy instance (initialized; ME in continuous-time mode) at a random point: inputs moved
-    within their ranges (joints by up to 0.5, the rest by 0.05), tool offsets and gravity tilted before initialization,
+    within their ranges (FK's by up to 0.5, the rest by 0.02), tool offsets and gravity tilted before initialization,
     and in ME the states moved by up to 0.3."""
     m = load_model(identifier)
     md = m.md
@@ -61,8 +61,12 @@ def _start(identifier, me, rng):
     fmu.instantiate(callbacks=_CALLBACKS)
     fmu.setupExperiment(startTime=0.0)
     for v in md.modelVariables:
-        if v.name.startswith("tcp."):
+        if v.name.startswith(("tcp.", "payload.com")):
             fmu.setReal([v.valueReference], [0.1 * rng.uniform(-1, 1)])
+        if v.name == "payload.mass":
+            fmu.setReal([v.valueReference], [1.0 + 0.5 * rng.uniform(-1, 1)])
+        if v.name.startswith("friction.viscous"):
+            fmu.setReal([v.valueReference], [0.1 + 0.05 * rng.uniform(-1, 1)])
         if v.name in ("gravity[1]", "gravity[2]"):
             fmu.setReal([v.valueReference], [rng.uniform(-2, 2)])
     fmu.enterInitializationMode()
@@ -74,8 +78,9 @@ def _start(identifier, me, rng):
     for v in knowns:
         lo = float(v.min) if v.min is not None else -np.inf
         hi = float(v.max) if v.max is not None else np.inf
-        # joint angles and speeds far, targets near (an IK target stays reachable)
-        scale = 0.5 if v.name.startswith(("q[", "qd[")) else 0.05
+        # FK's joints far; elsewhere near the defaults (an IK target stays reachable, the
+        # controller's torques within their limits)
+        scale = 0.5 if identifier.endswith("_FK") else 0.02
         x = float(v.start or 0.0) + scale * rng.uniform(-1, 1)
         fmu.setReal([v.valueReference], [min(max(x, lo), hi)])
     if states:
