@@ -203,6 +203,10 @@ impl<A: Arm> Model for InverseDynamics<A> {
             tail(l.q),
             &cq.fixed_columns::<5>(1).into_owned(),
         );
+        // d c[6]/d qd[6] is zero (no Christoffel symbol of joint 6 with itself: M does not
+        // depend on q[6] and M[6,6] is constant); the recursion leaves round-off there.
+        let mut cv = cv;
+        cv[(5, 5)] = 0.0;
         jac.block(l.coriolis, l.qd, &cv);
         jac.block(l.gravity, l.q, &gravity_derivative(m, &q));
         Ok(())
