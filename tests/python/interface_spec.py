@@ -217,8 +217,11 @@ FEEDTHROUGH = {
                  "qd[1]": _NO_Z + _NOT_3("v"), "qdd[6]": _NO_Z + _NOT_3("v") + _NOT_3("a")},
     "UR10e_Dynamics": {"q[1]": [], "qd[1]": [], "energy": vec("q") + vec("qd"),
                        "qdd[1]": vec("q") + vec("qd") + vec("tau") + vec("tau_ext")},
-    "UR10e_InverseDynamics": {"tau[1]": vec("q") + vec("qd") + vec("qdd"), "M[1,1]": vec("q"),
-                              "c[1]": vec("q") + vec("qd"), "g[1]": vec("q")},
+    # (M[i,j] on q[k] for k > min(i, j); M and c not on q[1]; c[6] not on qd[6])
+    "UR10e_InverseDynamics": {"tau[1]": vec("q") + vec("qd") + vec("qdd"),
+                              "M[1,1]": vec("q")[1:], "M[3,2]": vec("q")[2:], "M[6,6]": [],
+                              "c[1]": vec("q")[1:] + vec("qd"),
+                              "c[6]": vec("q")[1:] + vec("qd")[:5], "g[1]": vec("q")},
     "UR10e_MomentumObserver": {"r[1]": vec("q") + vec("qd"), "collision": vec("q") + vec("qd"),
                                "collision_joint": vec("q") + vec("qd")},
 }
