@@ -124,6 +124,31 @@ fn bench(c: &mut Criterion) {
                 },
             );
         }
+        if i.directional_derivatives {
+            c.bench_function(
+                "UR10e_Dynamics ME: 12x18 Jacobian again at the same state, 18 seeds (cached: the seeds' own cost)",
+                |b| {
+                    b.iter(|| {
+                        for known in &knowns {
+                            // SAFETY: as above.
+                            let st = unsafe {
+                                fmi2GetDirectionalDerivative(
+                                    comp,
+                                    ders.as_ptr(),
+                                    12,
+                                    known,
+                                    1,
+                                    &1.0,
+                                    col.as_mut_ptr(),
+                                )
+                            };
+                            assert_eq!(st, OK);
+                            black_box(&col);
+                        }
+                    })
+                },
+            );
+        }
         let tau: Vec<u32> = knowns[12..].to_vec();
         c.bench_function(
             "UR10e_Dynamics ME: 12x18 finite differences, fmi2SetContinuousStates + 18 x (move, fmi2GetDerivatives, move back) + 1",
