@@ -8,7 +8,7 @@
 use super::arm::{text, Arm, Ur10e};
 use super::circle::CircleParams;
 use super::common::{
-    declare_position, declare_quaternion, set_position, set_quaternion, DynParams, ToolParams, J6,
+    declare_quaternion, set_position, set_quaternion, DynParams, ToolParams, J6,
     JOINT_RANGE,
 };
 use super::ik::IkMemory;
@@ -118,10 +118,25 @@ fn declared<A: Arm>() -> &'static (ModelInfo, Layout) {
         let q = b.output("q", J6).unit("rad").desc("Joint angles of the plant").init_depends(&start).add();
         let qd = b.output("qd", J6).unit("rad/s").desc("Joint velocities of the plant").init_depends(&start).add();
         let qdd = b.output("qdd", J6).unit("rad/s2").desc("Joint accelerations of the plant under the current torques").depends(&[tau_ext]).depends_on_states(&[q, qd]).init_depends(&start).add();
-        let pos = declare_position(&mut b, &[], &[q], &start);
+        // The TCP position on the state q (Model Exchange); z not on q[1] (a vertical axis).
+        let pos = ["x", "y", "z"].map(|c| {
+            let states = if c == "z" { Group { first: q.at(1), len: 5 } } else { q };
+            b.output(c, Shape::Scalar)
+                .unit("m")
+                .desc(&format!("TCP position {c} in the base frame"))
+                .depends_on_states(&[states])
+                .init_depends(&start)
+                .add()
+        });
         let quat = declare_quaternion(&mut b, &[], &[q], &start);
         b.prefix("ref.");
-        let ref_pos = declare_position(&mut b, &[], &[], &start);
+        let ref_pos = ["x", "y", "z"].map(|c| {
+            b.output(c, Shape::Scalar)
+                .unit("m")
+                .desc(&format!("Reference TCP position {c} in the base frame (the circle)"))
+                .init_depends(&start)
+                .add()
+        });
         let ref_quat = declare_quaternion(&mut b, &[], &[], &start);
         b.prefix("");
         let tracking_error = b.output("tracking_error", Shape::Scalar).unit("m").desc("Distance of the TCP from the reference position").depends_on_states(&[q]).init_depends(&start).add();
