@@ -225,7 +225,8 @@ pub(crate) fn rnea_derivatives_kin(
         let (comp, rate, h) = (&k.comp[i], &k.rate[i], &k.momentum[i]);
         out.tau[i] = s.dot(&fc);
         // Row i, columns j <= i.
-        let row_b = rate.apply(s).sub(&s.cross_force(h));
+        let (rate_s, s_h) = (rate.apply(s), s.cross_force(h));
+        let row_b = rate_s.sub(&s_h);
         let row_i = &k.i_s[i];
         for j in 0..=i {
             out.dtau_dq[(i, j)] = k.u[j].dot(&row_b) + w[j].dot(row_i);
@@ -238,10 +239,7 @@ pub(crate) fn rnea_derivatives_kin(
                 .add(&rate.apply(u))
                 .add(&u.cross_force(h))
                 .add(&comp.apply(&w[i]));
-            let g = rate
-                .apply(s)
-                .add(&s.cross_force(h))
-                .add(&comp.apply(u).scale(2.0));
+            let g = rate_s.add(&s_h).add(&comp.apply(u).scale(2.0));
             for r in 0..i {
                 out.dtau_dq[(r, i)] = k.s[r].dot(&hq);
                 out.dtau_dqd[(r, i)] = k.s[r].dot(&g);
