@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="UR16e" guid="{94174f83-ff47-8521-999f-84421f7d7294}" description="The whole UR16e in one block: forward-dynamics plant, TCP pose and a built-in momentum observer for collision detection" version="0.1.0" generationTool="ur10e_fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="UR16e" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
-  <CoSimulation modelIdentifier="UR16e" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="UR16e" guid="{7ad0d13d-e663-8677-8521-389679a66a5e}" description="The whole UR16e in one block: forward-dynamics plant, TCP pose and a built-in momentum observer for collision detection" version="0.1.0" generationTool="ur10e_fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="UR16e" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="UR16e" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -410,21 +410,21 @@
       <Unknown index="89" dependencies=""/>
       <Unknown index="90" dependencies=""/>
       <Unknown index="91" dependencies=""/>
-      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="98" dependencies=""/>
+      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 80 81 82 83 84 85 86 87 88 89 90 91"/>
+      <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 80 81 82 83 84 85 86 87 88 89 90 91"/>
+      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 80 81 82 83 84 85 86 87 88 89 90 91"/>
+      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 80 81 82 83 84 85 86 87 88 89 90 91"/>
+      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 80 81 82 83 84 85 86 87 88 89 90 91"/>
+      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 80 81 82 83 84 85 86 87 88 89 90 91"/>
+      <Unknown index="98" dependencies="80 81 82 83 84 85 86 87 88 89 90 91"/>
       <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies=""/>
-      <Unknown index="101" dependencies=""/>
-      <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies=""/>
-      <Unknown index="104" dependencies=""/>
-      <Unknown index="105" dependencies=""/>
-      <Unknown index="106" dependencies=""/>
+      <Unknown index="100" dependencies="80 81 82 83 84 85"/>
+      <Unknown index="101" dependencies="80 81 82 83 84 85"/>
+      <Unknown index="102" dependencies="80 81 82 83 84 85"/>
+      <Unknown index="103" dependencies="80 81 82 83 84 85"/>
+      <Unknown index="104" dependencies="80 81 82 83 84 85"/>
+      <Unknown index="105" dependencies="80 81 82 83 84 85"/>
+      <Unknown index="106" dependencies="80 81 82 83 84 85"/>
       <Unknown index="107" dependencies=""/>
       <Unknown index="108" dependencies=""/>
       <Unknown index="109" dependencies=""/>
@@ -435,12 +435,12 @@
       <Unknown index="114" dependencies=""/>
     </Outputs>
     <Derivatives>
-      <Unknown index="86" dependencies="86"/>
-      <Unknown index="87" dependencies="87"/>
-      <Unknown index="88" dependencies="88"/>
-      <Unknown index="89" dependencies="89"/>
-      <Unknown index="90" dependencies="90"/>
-      <Unknown index="91" dependencies="91"/>
+      <Unknown index="86" dependencies="86" dependenciesKind="constant"/>
+      <Unknown index="87" dependencies="87" dependenciesKind="constant"/>
+      <Unknown index="88" dependencies="88" dependenciesKind="constant"/>
+      <Unknown index="89" dependencies="89" dependenciesKind="constant"/>
+      <Unknown index="90" dependencies="90" dependenciesKind="constant"/>
+      <Unknown index="91" dependencies="91" dependenciesKind="constant"/>
       <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 80 81 82 83 84 85 86 87 88 89 90 91"/>
       <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 80 81 82 83 84 85 86 87 88 89 90 91"/>
       <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 80 81 82 83 84 85 86 87 88 89 90 91"/>

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="UR16e_Dynamics" guid="{a29cf4fc-992c-8a39-ab8e-eaae2bf6612e}" description="UR16e forward dynamics as a plant: joint state integrated under motor and external torques by error-controlled Dormand-Prince 5(4) (or fixed-step RK4)" version="0.1.0" generationTool="ur10e_fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="UR16e_Dynamics" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
-  <CoSimulation modelIdentifier="UR16e_Dynamics" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="UR16e_Dynamics" guid="{5ae401f5-f1f2-8abd-89db-c3fc767ac3b5}" description="UR16e forward dynamics as a plant: joint state integrated under motor and external torques by error-controlled Dormand-Prince 5(4) (or fixed-step RK4)" version="0.1.0" generationTool="ur10e_fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="UR16e_Dynamics" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="UR16e_Dynamics" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -305,22 +305,22 @@
       <Unknown index="70" dependencies=""/>
       <Unknown index="71" dependencies=""/>
       <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="79" dependencies=""/>
+      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 61 62 63 64 65 66 67 68 69 70 71 72"/>
+      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 61 62 63 64 65 66 67 68 69 70 71 72"/>
+      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 61 62 63 64 65 66 67 68 69 70 71 72"/>
+      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 61 62 63 64 65 66 67 68 69 70 71 72"/>
+      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 61 62 63 64 65 66 67 68 69 70 71 72"/>
+      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 61 62 63 64 65 66 67 68 69 70 71 72"/>
+      <Unknown index="79" dependencies="61 62 63 64 65 66 67 68 69 70 71 72"/>
       <Unknown index="80" dependencies=""/>
     </Outputs>
     <Derivatives>
-      <Unknown index="67" dependencies="67"/>
-      <Unknown index="68" dependencies="68"/>
-      <Unknown index="69" dependencies="69"/>
-      <Unknown index="70" dependencies="70"/>
-      <Unknown index="71" dependencies="71"/>
-      <Unknown index="72" dependencies="72"/>
+      <Unknown index="67" dependencies="67" dependenciesKind="constant"/>
+      <Unknown index="68" dependencies="68" dependenciesKind="constant"/>
+      <Unknown index="69" dependencies="69" dependenciesKind="constant"/>
+      <Unknown index="70" dependencies="70" dependenciesKind="constant"/>
+      <Unknown index="71" dependencies="71" dependenciesKind="constant"/>
+      <Unknown index="72" dependencies="72" dependenciesKind="constant"/>
       <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 61 62 63 64 65 66 67 68 69 70 71 72"/>
       <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 61 62 63 64 65 66 67 68 69 70 71 72"/>
       <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 61 62 63 64 65 66 67 68 69 70 71 72"/>
