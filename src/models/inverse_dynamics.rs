@@ -52,14 +52,28 @@ fn declared<A: Arm>() -> &'static (ModelInfo, Layout) {
             .output("M", Shape::Matrix(6, 6))
             .unit("kg.m2")
             .desc("Joint-space inertia matrix M(q), symmetric positive definite")
-            .depends(&[q_wrist])
+            // M[i, j] on q[k] for k > min(i, j) only (the joints up to min(i, j) turn both axes
+            // and the composite body together); M[6, 6] is constant.
+            .depends_each(|e| {
+                let m = (e / 6).min(e % 6) as u32;
+                if m < 5 {
+                    vec![Group { first: q.first + m + 1, len: 5 - m }]
+                } else {
+                    vec![]
+                }
+            })
             .init_depends(&inertial)
             .add();
         let coriolis = b
             .output("c", J6)
             .unit("N.m")
             .desc("Coriolis and centrifugal torques C(q, qd) qd")
-            .depends(&[q_wrist, qd])
+            // c[6] not on qd[6]: d c_6/d qd_6 = sum_k (d M_66/d q_k) qd_k, and M[6, 6] is
+            // constant.
+            .depends_each(|e| {
+                let speeds = if e == 5 { Group { first: qd.first, len: 5 } } else { qd };
+                vec![q_wrist, speeds]
+            })
             .init_depends(&inertial)
             .add();
         let gravity = b
@@ -195,6 +209,9 @@ impl<A: Arm> Model for InverseDynamics<A> {
             tail(l.q),
             &cq.fixed_columns::<5>(1).into_owned(),
         );
+        // (c[6] on qd[6] is zero exactly: its column entry is left a structural zero.)
+        let mut cv = cv;
+        cv[(5, 5)] = 0.0;
         jac.block(l.coriolis, l.qd, &cv);
         jac.block(l.gravity, l.q, &gravity_derivative(m, &q));
         Ok(())

@@ -253,6 +253,10 @@ mod sparsity {
             if v.name == "payload.mass" {
                 values.set(v.vr, 1.0 + 0.5 * rng.next());
             }
+            // Viscous friction (else no torque of the last joint depends on its own speed).
+            if v.name.starts_with("friction.viscous") {
+                values.set(v.vr, 0.5 + rng.next());
+            }
         }
         let mut m = M::new(&values);
         if me {

@@ -4,13 +4,11 @@
 //! communication points, on the plant's own joint state.
 
 use super::arm::{text, Arm, Ur10e};
-use super::common::{
-    declare_position, declare_quaternion, set_position, set_quaternion, ToolParams,
-};
+use super::common::{declare_quaternion, set_position, set_quaternion, ToolParams};
 use super::jacobian::Jacobian;
 use super::observer::{ObserverCore, ObserverOutputs, ObserverParams, OBSERVER_DOC};
 use super::plant::{Plant, PlantInputs, PlantOutputs, PLANT_DOC};
-use super::variables::{Builder, Group, ModelInfo, Values};
+use super::variables::{Builder, Group, ModelInfo, Shape, Values};
 use super::{Log, Model};
 use crate::robot::fk::tcp;
 use crate::robot::jacobian::TcpKinematics;
@@ -38,7 +36,16 @@ fn declared<A: Arm>() -> &'static (ModelInfo, Layout) {
         let outputs = PlantOutputs::declare(&mut b, &inputs);
         let mut pose_init = vec![inputs.q0];
         pose_init.extend_from_slice(&tool.all);
-        let pos = declare_position(&mut b, &[], &[outputs.q], &pose_init);
+        // z does not depend on q[1] (a turn about the vertical base axis).
+        let q_tail = Group { first: outputs.q.first + 1, len: 5 };
+        let pos = ["x", "y", "z"].map(|c| {
+            b.output(c, Shape::Scalar)
+                .unit("m")
+                .desc(&format!("TCP position {c} in the base frame"))
+                .depends_on_states(&[if c == "z" { q_tail } else { outputs.q }])
+                .init_depends(&pose_init)
+                .add()
+        });
         let quat = declare_quaternion(&mut b, &[], &[outputs.q], &pose_init);
         let detection = ObserverOutputs::declare(&mut b, &[]);
         b.default_tolerance(1e-8);
@@ -142,7 +149,12 @@ impl<A: Arm> Model for WholeRobot<A> {
         // The TCP pose with respect to the joint angles (state columns: Model Exchange only).
         let k = TcpKinematics::new(self.plant.model.dh(), &self.plant.state.q, &l.tool.frame(v));
         for (i, g) in l.pos.iter().enumerate() {
-            jac.block(*g, l.outputs.q, &k.jacobian.row(i).into_owned());
+            let mut row = k.jacobian.row(i).into_owned();
+            if i == 2 {
+                // d z/d q[1] is zero exactly (a turn about the vertical): a structural zero.
+                row[0] = 0.0;
+            }
+            jac.block(*g, l.outputs.q, &row);
         }
         let w: Matrix3x6<f64> = k.jacobian.fixed_view::<3, 6>(3, 0).into_owned();
         let dquat = rotd::quaternion(&k.tcp.quat(), &w);
