@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="UR10e" guid="{9e132328-d8e2-8b30-87c5-22ac04ec73fc}" description="The whole UR10e in one block: forward-dynamics plant, TCP pose and a built-in momentum observer for collision detection" version="0.1.0" generationTool="ur10e_fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="UR10e" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
-  <CoSimulation modelIdentifier="UR10e" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="UR10e" guid="{711990a5-f058-8ef3-b31e-32e9a12e26db}" description="The whole UR10e in one block: forward-dynamics plant, TCP pose and a built-in momentum observer for collision detection" version="0.1.0" generationTool="ur10e_fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="UR10e" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="UR10e" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -420,7 +420,7 @@
       <Unknown index="99" dependencies=""/>
       <Unknown index="100" dependencies="80 81 82 83 84 85"/>
       <Unknown index="101" dependencies="80 81 82 83 84 85"/>
-      <Unknown index="102" dependencies="80 81 82 83 84 85"/>
+      <Unknown index="102" dependencies="81 82 83 84 85"/>
       <Unknown index="103" dependencies="80 81 82 83 84 85"/>
       <Unknown index="104" dependencies="80 81 82 83 84 85"/>
       <Unknown index="105" dependencies="80 81 82 83 84 85"/>

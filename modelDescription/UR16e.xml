@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="UR16e" guid="{7ad0d13d-e663-8677-8521-389679a66a5e}" description="The whole UR16e in one block: forward-dynamics plant, TCP pose and a built-in momentum observer for collision detection" version="0.1.0" generationTool="ur10e_fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="UR16e" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
-  <CoSimulation modelIdentifier="UR16e" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="UR16e" guid="{056da7de-5fab-8f4a-996e-e3bd682349e6}" description="The whole UR16e in one block: forward-dynamics plant, TCP pose and a built-in momentum observer for collision detection" version="0.1.0" generationTool="ur10e_fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="UR16e" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="UR16e" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -420,7 +420,7 @@
       <Unknown index="99" dependencies=""/>
       <Unknown index="100" dependencies="80 81 82 83 84 85"/>
       <Unknown index="101" dependencies="80 81 82 83 84 85"/>
-      <Unknown index="102" dependencies="80 81 82 83 84 85"/>
+      <Unknown index="102" dependencies="81 82 83 84 85"/>
       <Unknown index="103" dependencies="80 81 82 83 84 85"/>
       <Unknown index="104" dependencies="80 81 82 83 84 85"/>
       <Unknown index="105" dependencies="80 81 82 83 84 85"/>

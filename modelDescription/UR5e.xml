@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="UR5e" guid="{10ea2a6b-6ee7-8c85-aa3d-25b8469c8dd6}" description="The whole UR5e in one block: forward-dynamics plant, TCP pose and a built-in momentum observer for collision detection" version="0.1.0" generationTool="ur10e_fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="UR5e" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
-  <CoSimulation modelIdentifier="UR5e" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="UR5e" guid="{87cc8157-3884-8a0b-bdbb-ef0654f16de0}" description="The whole UR5e in one block: forward-dynamics plant, TCP pose and a built-in momentum observer for collision detection" version="0.1.0" generationTool="ur10e_fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="UR5e" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="UR5e" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -420,7 +420,7 @@
       <Unknown index="99" dependencies=""/>
       <Unknown index="100" dependencies="80 81 82 83 84 85"/>
       <Unknown index="101" dependencies="80 81 82 83 84 85"/>
-      <Unknown index="102" dependencies="80 81 82 83 84 85"/>
+      <Unknown index="102" dependencies="81 82 83 84 85"/>
       <Unknown index="103" dependencies="80 81 82 83 84 85"/>
       <Unknown index="104" dependencies="80 81 82 83 84 85"/>
       <Unknown index="105" dependencies="80 81 82 83 84 85"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="UR5e_InverseDynamics" guid="{b2fed4f0-9239-8042-aec8-cdef0b6ecab0}" description="UR5e inverse dynamics: joint torques for a motion by recursive Newton-Euler, with the mass matrix, Coriolis and gravity terms" version="0.1.0" generationTool="ur10e_fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="UR5e_InverseDynamics" guid="{aca75384-0eb7-8f36-8fcd-7db04c4749d9}" description="UR5e inverse dynamics: joint torques for a motion by recursive Newton-Euler, with the mass matrix, Coriolis and gravity terms" version="0.1.0" generationTool="ur10e_fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="UR5e_InverseDynamics" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="UR5e_InverseDynamics" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -372,41 +372,41 @@
       <Unknown index="62" dependencies="2 3 4 5 6"/>
       <Unknown index="63" dependencies="2 3 4 5 6"/>
       <Unknown index="64" dependencies="2 3 4 5 6"/>
-      <Unknown index="65" dependencies="2 3 4 5 6"/>
-      <Unknown index="66" dependencies="2 3 4 5 6"/>
-      <Unknown index="67" dependencies="2 3 4 5 6"/>
-      <Unknown index="68" dependencies="2 3 4 5 6"/>
-      <Unknown index="69" dependencies="2 3 4 5 6"/>
+      <Unknown index="65" dependencies="3 4 5 6"/>
+      <Unknown index="66" dependencies="3 4 5 6"/>
+      <Unknown index="67" dependencies="3 4 5 6"/>
+      <Unknown index="68" dependencies="3 4 5 6"/>
+      <Unknown index="69" dependencies="3 4 5 6"/>
       <Unknown index="70" dependencies="2 3 4 5 6"/>
-      <Unknown index="71" dependencies="2 3 4 5 6"/>
-      <Unknown index="72" dependencies="2 3 4 5 6"/>
-      <Unknown index="73" dependencies="2 3 4 5 6"/>
-      <Unknown index="74" dependencies="2 3 4 5 6"/>
-      <Unknown index="75" dependencies="2 3 4 5 6"/>
+      <Unknown index="71" dependencies="3 4 5 6"/>
+      <Unknown index="72" dependencies="4 5 6"/>
+      <Unknown index="73" dependencies="4 5 6"/>
+      <Unknown index="74" dependencies="4 5 6"/>
+      <Unknown index="75" dependencies="4 5 6"/>
       <Unknown index="76" dependencies="2 3 4 5 6"/>
-      <Unknown index="77" dependencies="2 3 4 5 6"/>
-      <Unknown index="78" dependencies="2 3 4 5 6"/>
-      <Unknown index="79" dependencies="2 3 4 5 6"/>
-      <Unknown index="80" dependencies="2 3 4 5 6"/>
-      <Unknown index="81" dependencies="2 3 4 5 6"/>
+      <Unknown index="77" dependencies="3 4 5 6"/>
+      <Unknown index="78" dependencies="4 5 6"/>
+      <Unknown index="79" dependencies="5 6"/>
+      <Unknown index="80" dependencies="5 6"/>
+      <Unknown index="81" dependencies="5 6"/>
       <Unknown index="82" dependencies="2 3 4 5 6"/>
-      <Unknown index="83" dependencies="2 3 4 5 6"/>
-      <Unknown index="84" dependencies="2 3 4 5 6"/>
-      <Unknown index="85" dependencies="2 3 4 5 6"/>
-      <Unknown index="86" dependencies="2 3 4 5 6"/>
-      <Unknown index="87" dependencies="2 3 4 5 6"/>
+      <Unknown index="83" dependencies="3 4 5 6"/>
+      <Unknown index="84" dependencies="4 5 6"/>
+      <Unknown index="85" dependencies="5 6"/>
+      <Unknown index="86" dependencies="6"/>
+      <Unknown index="87" dependencies="6"/>
       <Unknown index="88" dependencies="2 3 4 5 6"/>
-      <Unknown index="89" dependencies="2 3 4 5 6"/>
-      <Unknown index="90" dependencies="2 3 4 5 6"/>
-      <Unknown index="91" dependencies="2 3 4 5 6"/>
-      <Unknown index="92" dependencies="2 3 4 5 6"/>
-      <Unknown index="93" dependencies="2 3 4 5 6"/>
+      <Unknown index="89" dependencies="3 4 5 6"/>
+      <Unknown index="90" dependencies="4 5 6"/>
+      <Unknown index="91" dependencies="5 6"/>
+      <Unknown index="92" dependencies="6"/>
+      <Unknown index="93" dependencies=""/>
       <Unknown index="94" dependencies="2 3 4 5 6 7 8 9 10 11 12"/>
       <Unknown index="95" dependencies="2 3 4 5 6 7 8 9 10 11 12"/>
       <Unknown index="96" dependencies="2 3 4 5 6 7 8 9 10 11 12"/>
       <Unknown index="97" dependencies="2 3 4 5 6 7 8 9 10 11 12"/>
       <Unknown index="98" dependencies="2 3 4 5 6 7 8 9 10 11 12"/>
-      <Unknown index="99" dependencies="2 3 4 5 6 7 8 9 10 11 12"/>
+      <Unknown index="99" dependencies="2 3 4 5 6 7 8 9 10 11"/>
       <Unknown index="100" dependencies="1 2 3 4 5 6"/>
       <Unknown index="101" dependencies="1 2 3 4 5 6"/>
       <Unknown index="102" dependencies="1 2 3 4 5 6"/>
@@ -428,41 +428,41 @@
       <Unknown index="62" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
       <Unknown index="63" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
       <Unknown index="64" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
-      <Unknown index="65" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
-      <Unknown index="66" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
-      <Unknown index="67" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
-      <Unknown index="68" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
-      <Unknown index="69" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
+      <Unknown index="65" dependencies="3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
+      <Unknown index="66" dependencies="3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
+      <Unknown index="67" dependencies="3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
+      <Unknown index="68" dependencies="3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
+      <Unknown index="69" dependencies="3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
       <Unknown index="70" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
-      <Unknown index="71" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
-      <Unknown index="72" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
-      <Unknown index="73" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
-      <Unknown index="74" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
-      <Unknown index="75" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
+      <Unknown index="71" dependencies="3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
+      <Unknown index="72" dependencies="4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
+      <Unknown index="73" dependencies="4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
+      <Unknown index="74" dependencies="4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
+      <Unknown index="75" dependencies="4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
       <Unknown index="76" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
-      <Unknown index="77" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
-      <Unknown index="78" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
-      <Unknown index="79" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
-      <Unknown index="80" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
-      <Unknown index="81" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
+      <Unknown index="77" dependencies="3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
+      <Unknown index="78" dependencies="4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
+      <Unknown index="79" dependencies="5 6 22 23 24 25 45 46 47 48 49 50 51"/>
+      <Unknown index="80" dependencies="5 6 22 23 24 25 45 46 47 48 49 50 51"/>
+      <Unknown index="81" dependencies="5 6 22 23 24 25 45 46 47 48 49 50 51"/>
       <Unknown index="82" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
-      <Unknown index="83" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
-      <Unknown index="84" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
-      <Unknown index="85" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
-      <Unknown index="86" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
-      <Unknown index="87" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
+      <Unknown index="83" dependencies="3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
+      <Unknown index="84" dependencies="4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
+      <Unknown index="85" dependencies="5 6 22 23 24 25 45 46 47 48 49 50 51"/>
+      <Unknown index="86" dependencies="6 22 23 24 25 45 46 47 48 49 50 51"/>
+      <Unknown index="87" dependencies="6 22 23 24 25 45 46 47 48 49 50 51"/>
       <Unknown index="88" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
-      <Unknown index="89" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
-      <Unknown index="90" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
-      <Unknown index="91" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
-      <Unknown index="92" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
-      <Unknown index="93" dependencies="2 3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
+      <Unknown index="89" dependencies="3 4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
+      <Unknown index="90" dependencies="4 5 6 22 23 24 25 45 46 47 48 49 50 51"/>
+      <Unknown index="91" dependencies="5 6 22 23 24 25 45 46 47 48 49 50 51"/>
+      <Unknown index="92" dependencies="6 22 23 24 25 45 46 47 48 49 50 51"/>
+      <Unknown index="93" dependencies="22 23 24 25 45 46 47 48 49 50 51"/>
       <Unknown index="94" dependencies="2 3 4 5 6 7 8 9 10 11 12 22 23 24 25 45 46 47 48 49 50 51"/>
       <Unknown index="95" dependencies="2 3 4 5 6 7 8 9 10 11 12 22 23 24 25 45 46 47 48 49 50 51"/>
       <Unknown index="96" dependencies="2 3 4 5 6 7 8 9 10 11 12 22 23 24 25 45 46 47 48 49 50 51"/>
       <Unknown index="97" dependencies="2 3 4 5 6 7 8 9 10 11 12 22 23 24 25 45 46 47 48 49 50 51"/>
       <Unknown index="98" dependencies="2 3 4 5 6 7 8 9 10 11 12 22 23 24 25 45 46 47 48 49 50 51"/>
-      <Unknown index="99" dependencies="2 3 4 5 6 7 8 9 10 11 12 22 23 24 25 45 46 47 48 49 50 51"/>
+      <Unknown index="99" dependencies="2 3 4 5 6 7 8 9 10 11 22 23 24 25 45 46 47 48 49 50 51"/>
       <Unknown index="100" dependencies="1 2 3 4 5 6 19 20 21 22 23 24 25"/>
       <Unknown index="101" dependencies="1 2 3 4 5 6 19 20 21 22 23 24 25"/>
       <Unknown index="102" dependencies="1 2 3 4 5 6 19 20 21 22 23 24 25"/>
