@@ -146,12 +146,16 @@ fn at_random_point(id: &str, me: bool, rng: &mut Rng) -> Instance {
         Instance::new(f)
     };
     // The parameters that decide which dependencies show: a tool offset (else the flange
-    // position does not move with q6), a tilted gravity (else nothing depends on joint 1).
+    // position does not move with q6), a tilted gravity (else nothing depends on joint 1), a
+    // payload off the last axis (else M[5,6] is zero), viscous friction (else no torque of
+    // the last joint depends on its own speed).
     for v in &f.md.vars {
-        let x = if v.name.starts_with("tcp.") {
+        let x = if v.name.starts_with("tcp.") || v.name.starts_with("payload.com") {
             0.1 * rng.next()
         } else if v.name == "gravity[1]" || v.name == "gravity[2]" {
             2.0 * rng.next()
+        } else if v.name == "payload.mass" || v.name.starts_with("friction.viscous") {
+            1.0 + 0.5 * rng.next()
         } else {
             continue;
         };
@@ -190,7 +194,7 @@ fn move_point(i: &Instance, me: bool, rng: &mut Rng) {
     i.expect_ok(i.set_real_vr(&vrs, &xs), "inputs");
     if me && state_count(&i.fmu.id.replacen(robot_of(&i.fmu.id), "UR10e", 1)) > 0 {
         let (st, mut x) = i.states();
-        assert_eq!(st, OK);
+        assert_eq!(st, OK, "{}: {:?}", i.fmu.id, i.logs());
         for x in x.iter_mut() {
             *x += 0.3 * rng.next();
         }
@@ -354,7 +358,10 @@ fn directional_derivatives_match_finite_differences_and_the_structure() {
                 // IK's residuals are zero while the target is reachable (they depend on the
                 // pose through reachability only: docs/derivatives.md).
                 let switch_only = id.ends_with("_IK") && name.ends_with("_error");
-                if !always_zero[r] && !switch_only {
+                // A controller torque saturated at every point tried is constant there (its
+                // row is zero: docs/derivatives.md).
+                let saturated = id.ends_with("_ComputedTorque") && got.is_empty();
+                if !always_zero[r] && !switch_only && !saturated {
                     assert_eq!(
                         got, want,
                         "{id} (ME {me}): the nonzeros of {name} against its dependencies"

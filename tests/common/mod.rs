@@ -162,9 +162,12 @@ pub struct EventInfo {
 
 /// The number of continuous states of a model in Model Exchange.
 pub fn state_count(id: &str) -> usize {
-    match id {
-        "UR10e_Dynamics" | "UR10e" => 12,
-        _ => 0,
+    // Every robot's plant (`<robot>_Dynamics`) and whole robot (`<robot>`) have q and qd.
+    let whole = ["UR3e", "UR5e", "UR10e", "UR16e"].contains(&id);
+    if whole || id.ends_with("_Dynamics") {
+        12
+    } else {
+        0
     }
 }
 
