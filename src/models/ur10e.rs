@@ -36,13 +36,14 @@ fn declared<A: Arm>() -> &'static (ModelInfo, Layout) {
         let outputs = PlantOutputs::declare(&mut b, &inputs);
         let mut pose_init = vec![inputs.q0];
         pose_init.extend_from_slice(&tool.all);
-        // z does not depend on q[1] (a turn about the vertical base axis).
-        let q_tail = Group { first: outputs.q.first + 1, len: 5 };
+        // The TCP position on the state q; z not on q[1] (joint 1 turns about the vertical).
+        let q = outputs.q;
         let pos = ["x", "y", "z"].map(|c| {
+            let states = if c == "z" { Group { first: q.at(1), len: 5 } } else { q };
             b.output(c, Shape::Scalar)
                 .unit("m")
                 .desc(&format!("TCP position {c} in the base frame"))
-                .depends_on_states(&[if c == "z" { q_tail } else { outputs.q }])
+                .depends_on_states(&[states])
                 .init_depends(&pose_init)
                 .add()
         });
@@ -149,12 +150,7 @@ impl<A: Arm> Model for WholeRobot<A> {
         // The TCP pose with respect to the joint angles (state columns: Model Exchange only).
         let k = TcpKinematics::new(self.plant.model.dh(), &self.plant.state.q, &l.tool.frame(v));
         for (i, g) in l.pos.iter().enumerate() {
-            let mut row = k.jacobian.row(i).into_owned();
-            if i == 2 {
-                // d z/d q[1] is zero exactly (a turn about the vertical): a structural zero.
-                row[0] = 0.0;
-            }
-            jac.block(*g, l.outputs.q, &row);
+            jac.block(*g, l.outputs.q, &k.jacobian.row(i).into_owned());
         }
         let w: Matrix3x6<f64> = k.jacobian.fixed_view::<3, 6>(3, 0).into_owned();
         let dquat = rotd::quaternion(&k.tcp.quat(), &w);
