@@ -263,6 +263,15 @@ impl Drop for I3 {
 }
 
 fn instantiate(f: &'static Fmu3, me: bool, event_mode: bool, token: Option<&str>) -> I3 {
+    instantiate_with(f, me, (event_mode, false), token)
+}
+
+fn instantiate_with(
+    f: &'static Fmu3,
+    me: bool,
+    (event_mode, early_return): (bool, bool),
+    token: Option<&str>,
+) -> I3 {
     let sink = Box::new(Sink(Mutex::new(Vec::new())));
     let name = CString::new("fmi3 test").unwrap();
     let token = CString::new(token.unwrap_or(&f.md.token)).unwrap();
@@ -286,7 +295,7 @@ fn instantiate(f: &'static Fmu3, me: bool, event_mode: bool, token: Option<&str>
                 false,
                 false,
                 event_mode,
-                false,
+                early_return,
                 std::ptr::null(),
                 0,
                 env,
@@ -344,16 +353,23 @@ impl I3 {
     }
 
     fn step(&self, t: f64, h: f64) -> (c_int, f64) {
+        let (s, flags, last) = self.step_flags(t, h);
+        if s == OK {
+            assert_eq!(flags, (0, 0, 0));
+        }
+        (s, last)
+    }
+
+    /// fmi3DoStep: status, (eventHandlingNeeded, terminateSimulation, earlyReturn),
+    /// lastSuccessfulTime.
+    fn step_flags(&self, t: f64, h: f64) -> (c_int, (u8, u8, u8), f64) {
         let (mut e, mut term, mut early, mut last) = (7u8, 7u8, 7u8, f64::NAN);
         let s = unsafe {
             (self.f.api.do_step)(
                 self.c, t, h, false, &mut e, &mut term, &mut early, &mut last,
             )
         };
-        if s == OK {
-            assert_eq!((e, term, early), (0, 0, 0));
-        }
-        (s, last)
+        (s, (e, term, early), last)
     }
 
     fn update(&self) -> (c_int, Option<f64>) {
@@ -538,7 +554,9 @@ fn co_simulation_event_mode_follows_the_standard() {
     assert_eq!(unsafe { (f.api.enter_step_mode)(i.c) }, OK);
     let mut t = 0.0;
     for k in 0..5 {
-        assert_eq!(i.step(t, 1e-3).0, OK);
+        // Each 1 ms step ends at one of the built-in observer's samples: an event.
+        let (st, flags, last) = i.step_flags(t, 1e-3);
+        assert_eq!((st, flags, last), (OK, (1, 0, 0), t + 1e-3));
         t += 1e-3;
         if k % 2 == 0 {
             assert_eq!(unsafe { (f.api.enter_event_mode)(i.c) }, OK);
@@ -762,4 +780,58 @@ fn fmi3_matches_fmi2_bit_for_bit_in_model_exchange() {
             assert_eq!(a, b, "{id} after the event");
         }
     }
+}
+
+#[test]
+fn event_mode_makes_the_observer_samples_events_with_early_return() {
+    let id = "UR10e_MomentumObserver";
+    let f = load(id);
+    // Early return allowed: a 2.5 ms step returns at the first sample, 1 ms.
+    let i = instantiate_with(f, false, (true, true), None);
+    i.init();
+    assert_eq!(i.update().0, OK);
+    assert_eq!(unsafe { (f.api.enter_step_mode)(i.c) }, OK);
+    assert_eq!(i.step_flags(0.0, 2.5e-3), (OK, (1, 0, 1), 1e-3));
+    assert_eq!(unsafe { (f.api.enter_event_mode)(i.c) }, OK);
+    assert_eq!(i.update().0, OK);
+    assert_eq!(unsafe { (f.api.enter_step_mode)(i.c) }, OK);
+    assert_eq!(i.step_flags(1e-3, 0.4e-3), (OK, (0, 0, 0), 1e-3 + 0.4e-3));
+    // Without early return: the step is taken whole, the event reported at its end.
+    let j = instantiate_with(f, false, (true, false), None);
+    j.init();
+    assert_eq!(j.update().0, OK);
+    assert_eq!(unsafe { (f.api.enter_step_mode)(j.c) }, OK);
+    assert_eq!(j.step_flags(0.0, 2.5e-3), (OK, (1, 0, 0), 2.5e-3));
+    // IK: every step updates the reference, an event in event mode.
+    let ik = load("UR10e_IK");
+    let k = instantiate_with(ik, false, (true, true), None);
+    k.init();
+    assert_eq!(k.update().0, OK);
+    assert_eq!(unsafe { (ik.api.enter_step_mode)(k.c) }, OK);
+    assert_eq!(k.step_flags(0.0, 1e-3), (OK, (1, 0, 0), 1e-3));
+    // The observer stepped to its samples by early returns gives the FMI 2.0 observer's
+    // residuals at the same points, bit for bit.
+    let i3 = instantiate_with(f, false, (true, true), None);
+    let i2 = common::Instance::new(common::fmu(id));
+    i3.init();
+    i2.init();
+    assert_eq!(i3.update().0, OK);
+    assert_eq!(unsafe { (f.api.enter_step_mode)(i3.c) }, OK);
+    let mut t = 0.0;
+    for k in 0..30 {
+        drive(&i3, &i2, k);
+        let (st, flags, last) = i3.step_flags(t, 3e-3);
+        assert_eq!((st, flags), (OK, (1, 0, 1)));
+        // The sample the step ended at: startTime + (k + 1) * period.
+        let h = (k + 1) as f64 * 1e-3 - t;
+        assert_eq!(last, t + h);
+        assert_eq!(i2.step(t, h), 0);
+        t = last;
+        assert_eq!(unsafe { (f.api.enter_event_mode)(i3.c) }, OK);
+        assert_eq!(i3.update().0, OK);
+        let (a, b) = outputs(&i3, &i2);
+        assert_eq!(a, b, "at t = {t}");
+        assert_eq!(unsafe { (f.api.enter_step_mode)(i3.c) }, OK);
+    }
+    assert!((t - 0.03).abs() < 1e-12);
 }

@@ -124,6 +124,12 @@ fn render(info: &ModelInfo) -> std::io::Result<String> {
         ],
     )?;
     let completed_step = info.me.needs_completed_integrator_step.to_string();
+    // In event mode a step over one of the observer's samples ends there (early return).
+    let might_return_early = if info.me.sample_period.is_some() {
+        "true"
+    } else {
+        "false"
+    };
     empty(
         &mut w,
         "ModelExchange",
@@ -155,7 +161,7 @@ fn render(info: &ModelInfo) -> std::io::Result<String> {
             ("canHandleVariableCommunicationStepSize", "true"),
             ("maxOutputDerivativeOrder", "0"),
             ("providesIntermediateUpdate", "false"),
-            ("mightReturnEarlyFromDoStep", "false"),
+            ("mightReturnEarlyFromDoStep", might_return_early),
             ("canReturnEarlyAfterIntermediateUpdate", "false"),
             ("hasEventMode", "true"),
             ("providesEvaluateDiscreteStates", "false"),

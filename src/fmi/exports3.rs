@@ -149,7 +149,7 @@ unsafe fn instantiate(
     instanceName: fmi3String,
     instantiationToken: fmi3String,
     loggingOn: fmi3Boolean,
-    event_mode_used: bool,
+    cs_events: (bool, bool),
     interface: Interface,
     instanceEnvironment: fmi3InstanceEnvironment,
     logMessage: fmi3LogMessageCallback,
@@ -170,7 +170,7 @@ unsafe fn instantiate(
             logger.error("fmi3Instantiate: instantiationToken is NULL or not UTF-8.");
             return ptr::null_mut();
         };
-        match registry::create_for(token, interface, Standard::Fmi3, event_mode_used, logger) {
+        match registry::create_for(token, interface, Standard::Fmi3, cs_events, logger) {
             Ok(slave) => {
                 let c = Box::into_raw(Box::new(Component { slave }));
                 handles::add_component(c as usize);
@@ -199,7 +199,7 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(
         instanceName,
         instantiationToken,
         loggingOn,
-        false,
+        (false, false),
         Interface::ModelExchange,
         instanceEnvironment,
         logMessage,
@@ -214,20 +214,20 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     _visible: fmi3Boolean,
     loggingOn: fmi3Boolean,
     eventModeUsed: fmi3Boolean,
-    _earlyReturnAllowed: fmi3Boolean,
+    earlyReturnAllowed: fmi3Boolean,
     _requiredIntermediateVariables: *const fmi3ValueReference,
     _nRequiredIntermediateVariables: size_t,
     instanceEnvironment: fmi3InstanceEnvironment,
     logMessage: fmi3LogMessageCallback,
     _intermediateUpdate: fmi3IntermediateUpdateCallback,
 ) -> fmi3Instance {
-    // No intermediate update is provided (providesIntermediateUpdate = false) and no step ever
-    // returns early, so the intermediate variables and earlyReturnAllowed change nothing.
+    // No intermediate update is provided (providesIntermediateUpdate = false), so the
+    // intermediate variables change nothing.
     instantiate(
         instanceName,
         instantiationToken,
         loggingOn,
-        eventModeUsed != 0,
+        (eventModeUsed != 0, earlyReturnAllowed != 0),
         Interface::CoSimulation,
         instanceEnvironment,
         logMessage,
@@ -1089,13 +1089,29 @@ pub unsafe extern "C" fn fmi3DoStep(
             }
             return null_argument(s, NAME, "one of the output arguments");
         }
-        let r = s.do_step(currentCommunicationPoint, communicationStepSize);
+        let (t, h) = (currentCommunicationPoint, communicationStepSize);
+        // Event mode (eventModeUsed): the observer's samples (its declared period) and IK's
+        // reference update (at every step) are events. A step over a sample ends there when
+        // early return is allowed; else it is taken whole and the event reported at its end.
+        let (events, early) = s.cs_event_options();
+        let sample = if events && h > 0.0 && h.is_finite() {
+            s.next_sample_after(t)
+        } else {
+            None
+        };
+        let end = t + h;
+        let tol = super::instance::time_tolerance(end);
+        let (h, returned_early, event) = match sample {
+            Some(ts) if early && ts < end - tol => (ts - t, true, true),
+            Some(ts) => (h, false, ts <= end + tol),
+            None => (h, false, events && s.commits_at_steps()),
+        };
+        let r = s.do_step(t, h);
         if matches!(r, fmi2Status::fmi2OK | fmi2Status::fmi2Discard) {
-            // The models' discrete memory changes at communication points only: no event
-            // inside a step, no early return.
-            *eventHandlingNeeded = 0;
+            let ok = r == fmi2Status::fmi2OK;
+            *eventHandlingNeeded = (ok && event) as u8;
             *terminateSimulation = 0;
-            *earlyReturn = 0;
+            *earlyReturn = (ok && returned_early) as u8;
             *lastSuccessfulTime = s.time();
         }
         r

@@ -391,6 +391,14 @@ pub trait Slave {
     fn time(&self) -> f64;
     /// fmi3EnterStepMode: from Co-Simulation's event mode to step mode.
     fn enter_step_mode(&mut self) -> fmi2Status;
+    /// FMI 3.0 Co-Simulation: `(eventModeUsed, earlyReturnAllowed)` of the instantiation.
+    fn cs_event_options(&self) -> (bool, bool);
+    /// The first time event of the model's declared sample period strictly after `t`
+    /// (`startTime + k * period`), if it has one.
+    fn next_sample_after(&self, t: f64) -> Option<f64>;
+    /// The model commits discrete memory at every step (IK's reference: declared
+    /// `needs_completed_integrator_step`).
+    fn commits_at_steps(&self) -> bool;
 }
 
 /// The tolerance on a communication point or on the stop time at time `t` (INTERFACE.md).
@@ -466,6 +474,8 @@ pub struct Instance<M: Model> {
     standard: Standard,
     /// FMI 3.0 Co-Simulation: the importer uses event mode (`eventModeUsed`).
     event_mode_used: bool,
+    /// FMI 3.0 Co-Simulation: fmi3DoStep may return early (`earlyReturnAllowed`).
+    early_return_allowed: bool,
     phase: Phase,
     start_time: f64,
     stop_time: Option<f64>,
@@ -506,16 +516,17 @@ fn check_value(v: &VarDecl, x: f64) -> Result<(), String> {
 
 impl<M: Model> Instance<M> {
     pub fn new(log: Logger, interface: Interface) -> Self {
-        Self::new_for(log, interface, Standard::Fmi2, false)
+        Self::new_for(log, interface, Standard::Fmi2, (false, false))
     }
 
-    /// An instance driven by the C functions of `standard` (FMI 3.0 Co-Simulation: with
-    /// `event_mode_used`, initialization ends in event mode).
+    /// An instance driven by the C functions of `standard` (FMI 3.0 Co-Simulation:
+    /// `(eventModeUsed, earlyReturnAllowed)`; with the first, initialization ends in event
+    /// mode).
     pub fn new_for(
         log: Logger,
         interface: Interface,
         standard: Standard,
-        event_mode_used: bool,
+        (event_mode_used, early_return_allowed): (bool, bool),
     ) -> Self {
         let info = M::info();
         let values = Values(info.start_values());
@@ -536,6 +547,7 @@ impl<M: Model> Instance<M> {
             interface,
             standard,
             event_mode_used,
+            early_return_allowed,
             phase: Phase::Instantiated,
             start_time: 0.0,
             stop_time: None,
@@ -1287,6 +1299,27 @@ impl<M: Model> Slave for Instance<M> {
         }
         self.phase = Phase::StepComplete;
         OK
+    }
+
+    fn cs_event_options(&self) -> (bool, bool) {
+        (self.event_mode_used, self.early_return_allowed)
+    }
+
+    fn next_sample_after(&self, t: f64) -> Option<f64> {
+        let h = self.values.get(self.info.me.sample_period?);
+        // (A saturating cast truncates: the floor of a non-negative ratio, as in
+        // new_discrete_states.)
+        let k = (((t - self.start_time) / h).max(0.0) * (1.0 + 1e-12)) as u64 + 1;
+        let next = self.start_time + k as f64 * h;
+        Some(if next - t <= time_tolerance(t) {
+            next + h
+        } else {
+            next
+        })
+    }
+
+    fn commits_at_steps(&self) -> bool {
+        self.info.me.needs_completed_integrator_step
     }
 }
 

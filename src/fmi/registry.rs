@@ -73,21 +73,22 @@ pub fn create(
     interface: Interface,
     logger: Logger,
 ) -> Result<Box<dyn Slave>, (Logger, String)> {
-    create_for(guid, interface, Standard::Fmi2, false, logger)
+    create_for(guid, interface, Standard::Fmi2, (false, false), logger)
 }
 
 /// [`create`] for the C functions of `standard`: `key` is the GUID (FMI 2.0) or the
-/// instantiation token (FMI 3.0); `event_mode_used` as [`Instance::new_for`].
+/// instantiation token (FMI 3.0); `cs_events` (eventModeUsed, earlyReturnAllowed) as
+/// [`Instance::new_for`].
 pub fn create_for(
     guid: &str,
     interface: Interface,
     standard: Standard,
-    event_mode_used: bool,
+    cs_events: (bool, bool),
     logger: Logger,
 ) -> Result<Box<dyn Slave>, (Logger, String)> {
     struct Find<'a> {
         standard: Standard,
-        event_mode_used: bool,
+        cs_events: (bool, bool),
         only: Option<&'static str>,
         guid: &'a str,
         interface: Interface,
@@ -108,7 +109,7 @@ pub fn create_for(
                     logger,
                     self.interface,
                     self.standard,
-                    self.event_mode_used,
+                    self.cs_events,
                 )));
             }
         }
@@ -116,7 +117,7 @@ pub fn create_for(
     let only = library_model();
     let mut f = Find {
         standard,
-        event_mode_used,
+        cs_events,
         only,
         guid,
         interface,

@@ -147,3 +147,24 @@ def test_the_experiment_on_the_fmi3_archives_is_the_fmi2_one():
     assert np.array_equal(a["collision"], b["collision"])
     assert np.array_equal(a["collision_joint"], b["collision_joint"])
     assert a["collision"].any()
+
+
+def test_event_mode_with_early_return_in_fmpy_gives_the_fmi2_bits():
+    """fmpy with use_event_mode and early_return_allowed: the whole robot's observer samples are
+    events at every 1 ms step; the outputs stay the FMI 2.0 archive's, bit for bit, and the
+    alarm comes at the same time on the same joint."""
+    starts = STARTS["UR10e"]
+    md2 = read_model_description(str(FMI2 / "UR10e.fmu"))
+    r2 = run(FMI2 / "UR10e.fmu", "CoSimulation", fmi2_starts(starts, md2), stop=0.03)
+    r3 = simulate_fmu(str(FMI3 / "UR10e.fmu"), fmi_type="CoSimulation", stop_time=0.03,
+                      output_interval=1e-3, step_size=1e-3, start_values=starts,
+                      use_event_mode=True, early_return_allowed=True, validate=False)
+    # fmpy records the points after the events as well: compare at the FMI 2.0 points.
+    keep = np.searchsorted(r3["time"], r2["time"], side="right") - 1
+    assert np.array_equal(r3["time"][keep], r2["time"])
+    for name in ("q", "qd", "r"):
+        a = np.asarray(r3[name])[keep]
+        b = fmi2_columns(next(v for v in read_model_description(str(FMI3 / "UR10e.fmu")).modelVariables
+                              if v.name == name), r2)
+        assert np.array_equal(a.view(np.uint64), b.view(np.uint64)), name
+    assert np.array_equal(np.asarray(r3["collision"])[keep], r2["collision"])
