@@ -116,6 +116,9 @@ fn release_profile() -> bool {
 fn build_fmus(root: &Path, strict: bool) -> Result<(), String> {
     let release = release_profile();
     let mut missing = Vec::new();
+    // FMI 3.0 first: its libraries share the target folders, and the FMI 2.0 ones must be the
+    // libraries left there (see targets::build_fmi3).
+    build_fmi3_fmus(root, release, strict, &mut missing)?;
     let linux = Options {
         release,
         features: &[],
@@ -154,7 +157,6 @@ fn build_fmus(root: &Path, strict: bool) -> Result<(), String> {
             guid::interface_guid(info)
         );
     }
-    build_fmi3_fmus(root, release, strict, &mut missing)?;
     for m in &missing {
         eprintln!("build-fmus: warning: {m}");
     }

@@ -322,11 +322,14 @@ pub fn build_win64(root: &Path, opts: &Options) -> Result<Result<Built, String>,
 
 /// The FMI 3.0 libraries (the crate with the feature `fmi3`: it exports exactly the fmi3
 /// functions), one [`Built`] per FMI 3.0 platform tuple: `x86_64-linux` (the zig build for
-/// glibc 2.17, as linux64) and `x86_64-windows` (as win64, where its toolchain is installed). They
-/// are built in target folders of their own (`<target>/fmi3`, `<target>/fmi3-win64`), so the
-/// FMI 2.0 libraries in `<target>/` and `<target>/win64` are never overwritten by them and
-/// neither build relinks the other's. What is left out goes into `missing` (an error instead
-/// when `strict`), as for FMI 2.0.
+/// glibc 2.17, as linux64) and `x86_64-windows` (as win64, where its toolchain is installed).
+/// They share the FMI 2.0 builds' target folders (`<target>/`, `<target>/win64`): the
+/// dependencies and win64's std are built once for both, only this crate is built again with
+/// the feature (a separate folder would build every dependency and std a second time on a fresh
+/// machine). So the library files are overwritten by the next build: read them before building
+/// the FMI 2.0 libraries, which `cargo run --release` builds after these, so the libraries left
+/// in the target folders are the FMI 2.0 ones (what the tests of target/ read). What is left
+/// out goes into `missing` (an error instead when `strict`), as for FMI 2.0.
 ///
 /// A further platform is one more build here that pushes its `Built` with its tuple as
 /// `platform` (e.g. `aarch64-linux`); the archive's folder follows from it.
@@ -340,7 +343,7 @@ pub fn build_fmi3(
     let linux = Options {
         release,
         features: &["fmi3"],
-        target_subdir: "fmi3",
+        target_subdir: "",
     };
     let mut lib = build_linux64(root, &linux, strict)?;
     if let Some(note) = &lib.note {
@@ -351,7 +354,7 @@ pub fn build_fmi3(
     let win = Options {
         release,
         features: &["fmi3"],
-        target_subdir: "fmi3-win64",
+        target_subdir: "win64",
     };
     match build_win64(root, &win)? {
         Ok(mut lib) => {

@@ -835,3 +835,95 @@ fn event_mode_makes_the_observer_samples_events_with_early_return() {
     }
     assert!((t - 0.03).abs() < 1e-12);
 }
+
+/// A small fuzzer of the FMI 3.0 calls: random sequences (every state, wrong states, random
+/// value references and nValues, NaN and Inf, random times, FMU states, resets) on a CS, a CS
+/// event-mode and an ME instance of three models. No call may panic inside the library (that
+/// would be fmi3Fatal), and after fmi3Reset a normal start always works again.
+#[test]
+fn fuzzed_fmi3_calls_never_reach_fatal() {
+    let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+    let mut rnd = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        seed
+    };
+    for id in ["UR10e", "UR10e_IK", "UR10e_MomentumObserver"] {
+        let f = load(id);
+        let vrs: Vec<u32> = f.md.vars.iter().map(|v| v.vr).collect();
+        let size = |vr: u32| f.md.vars.iter().find(|v| v.vr == vr).map_or(1, Var3::len);
+        for mode in 0..3 {
+            let i = match mode {
+                0 => instantiate_with(f, false, (false, false), None),
+                1 => instantiate_with(f, false, (true, true), None),
+                _ => instantiate_with(f, true, (false, false), None),
+            };
+            assert!(!i.c.is_null());
+            let mut t = 0.0;
+            let mut state: *mut c_void = std::ptr::null_mut();
+            for _ in 0..1500 {
+                let r = rnd();
+                let pick: Vec<u32> = (0..(r >> 8) % 4)
+                    .map(|k| vrs[((r >> (16 + 4 * k)) as usize) % vrs.len()])
+                    .collect();
+                let mut n: usize = pick.iter().map(|&v| size(v)).sum();
+                if r & 0x10 != 0 {
+                    n = n.saturating_sub(1) + 2 * ((r >> 5) & 1) as usize;
+                }
+                let x = match (r >> 40) % 8 {
+                    0 => f64::NAN,
+                    1 => f64::INFINITY,
+                    2 => 1e300,
+                    _ => ((r >> 12) % 1000) as f64 * 1e-3 - 0.5,
+                };
+                let st = unsafe {
+                    match r % 16 {
+                        0 => (f.api.enter_init)(i.c, false, 0.0, 0.0, false, 0.0),
+                        1 => (f.api.exit_init)(i.c),
+                        2 => i.get(&pick, n).0,
+                        3 => i.set(&pick, &vec![x; n]),
+                        4 => {
+                            let h = if r & 0x20 != 0 { 1e-3 } else { x };
+                            let (s, _, last) = i.step_flags(t, h);
+                            if s == OK {
+                                t = last;
+                            }
+                            s
+                        }
+                        5 => i.update().0,
+                        6 => (f.api.enter_event_mode)(i.c),
+                        7 => (f.api.enter_step_mode)(i.c),
+                        8 => (f.api.enter_ctm)(i.c),
+                        9 => (f.api.set_time)(i.c, t + x.abs() * 1e-3),
+                        10 => {
+                            let mut v = vec![0.0; (r >> 20) as usize % 14];
+                            (f.api.get_derivatives)(i.c, v.as_mut_ptr(), v.len())
+                        }
+                        11 => (f.api.get_fmu_state)(i.c, &mut state),
+                        12 if !state.is_null() => (f.api.set_fmu_state)(i.c, state),
+                        13 => (f.api.terminate)(i.c),
+                        14 if r & 0x100 != 0 => {
+                            t = 0.0;
+                            (f.api.reset)(i.c)
+                        }
+                        _ => {
+                            let (mut a, mut b) = (0u8, 0u8);
+                            (f.api.completed_integrator_step)(i.c, false, &mut a, &mut b)
+                        }
+                    }
+                };
+                assert!(
+                    (0..=3).contains(&st),
+                    "{id} mode {mode}: status {st}: {:?}",
+                    i.logs().last()
+                );
+            }
+            unsafe {
+                assert_eq!((f.api.free_fmu_state)(i.c, &mut state), OK);
+                assert_eq!((f.api.reset)(i.c), OK);
+            }
+            i.init();
+        }
+    }
+}

@@ -57,14 +57,16 @@ n=0
 for md in modelDescription/*.xml; do # the crate's FMUs (not the container of examples/container.py)
     id=$(basename "$md" .xml)
     n=$((n + 1))
-    if ! cmp -s "fmu/$id.fmu" "$copy/fmu/$id.fmu"; then
-        status=1
-        echo "reproducible: fmu/$id.fmu differs from the one built in $copy" >&2
-        mkdir -p "$work/a/$id" "$work/b/$id"
-        unzip -q -o "fmu/$id.fmu" -d "$work/a/$id"
-        unzip -q -o "$copy/fmu/$id.fmu" -d "$work/b/$id"
-        diff -rq "$work/a/$id" "$work/b/$id" >&2 || true
-    fi
+    for fmu in "fmu/$id.fmu" "fmu/fmi3/$id.fmu"; do # FMI 2.0 and FMI 3.0
+        if ! cmp -s "$fmu" "$copy/$fmu"; then
+            status=1
+            echo "reproducible: $fmu differs from the one built in $copy" >&2
+            mkdir -p "$work/a/$fmu" "$work/b/$fmu"
+            unzip -q -o "$fmu" -d "$work/a/$fmu"
+            unzip -q -o "$copy/$fmu" -d "$work/b/$fmu"
+            diff -rq "$work/a/$fmu" "$work/b/$fmu" >&2 || true
+        fi
+    done
 done
 [ "$status" -eq 0 ] || exit 1
 
@@ -78,4 +80,4 @@ case "$glibc" in
         exit 1
         ;;
 esac
-echo "reproducible: $n archives byte-identical to a build in $copy (build ${build} s, zig toolchain created by the build, linux64 needs at most $glibc)"
+echo "reproducible: $n models' FMI 2.0 and FMI 3.0 archives byte-identical to a build in $copy (build ${build} s, zig toolchain created by the build, linux64 needs at most $glibc)"
