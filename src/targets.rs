@@ -349,12 +349,16 @@ pub fn build_win64(root: &Path, opts: &Options) -> Result<Result<Built, String>,
 /// functions), one [`Built`] per FMI 3.0 platform tuple: `aarch64-linux` ([`build_aarch64_linux`],
 /// where its toolchain is installed), `x86_64-linux` (the zig build for glibc 2.17, as linux64)
 /// and `x86_64-windows` (as win64, where its toolchain is installed), built two at a time
-/// ([`two_at_a_time`]; aarch64 first, the longest from cold, std included). They are built in
-/// target folders of their own (`<target>/fmi3`, `<target>/fmi3-win64`, `<target>/aarch64`), so
-/// the FMI 2.0 libraries in `<target>/` and `<target>/win64` are never overwritten by them and
-/// neither build relinks the other's. What is left out goes into `missing` (an error instead
-/// when `strict`), as for FMI 2.0; the platforms named in `skip` are not built at all (the
-/// second folder of tests/reproducible.sh).
+/// ([`two_at_a_time`]; aarch64 first, the longest from cold, std included). The two x86_64 ones
+/// share the FMI 2.0 builds' target folders (`<target>/`, `<target>/win64`): the dependencies and
+/// win64's std are built once for both, only this crate is built again with the feature (a
+/// separate folder would build every dependency and std a second time on a fresh machine); the
+/// aarch64 one has `<target>/aarch64`. So the x86_64 library files are overwritten by the next
+/// build: read them before building the FMI 2.0 libraries, which `cargo run --release` builds
+/// after these, so the libraries left in the target folders are the FMI 2.0 ones (what the tests
+/// of target/ read), and no two builds of one pair share a folder. What is left out goes into
+/// `missing` (an error instead when `strict`), as for FMI 2.0; the platforms named in `skip` are
+/// not built at all (the second folder of tests/reproducible.sh).
 pub fn build_fmi3(
     root: &Path,
     release: bool,
@@ -365,12 +369,12 @@ pub fn build_fmi3(
     let linux = Options {
         release,
         features: &["fmi3"],
-        target_subdir: "fmi3",
+        target_subdir: "",
     };
     let win = Options {
         release,
         features: &["fmi3"],
-        target_subdir: "fmi3-win64",
+        target_subdir: "win64",
     };
     let arm = Options {
         release,

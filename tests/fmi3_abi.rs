@@ -263,6 +263,15 @@ impl Drop for I3 {
 }
 
 fn instantiate(f: &'static Fmu3, me: bool, event_mode: bool, token: Option<&str>) -> I3 {
+    instantiate_with(f, me, (event_mode, false), token)
+}
+
+fn instantiate_with(
+    f: &'static Fmu3,
+    me: bool,
+    (event_mode, early_return): (bool, bool),
+    token: Option<&str>,
+) -> I3 {
     let sink = Box::new(Sink(Mutex::new(Vec::new())));
     let name = CString::new("fmi3 test").unwrap();
     let token = CString::new(token.unwrap_or(&f.md.token)).unwrap();
@@ -286,7 +295,7 @@ fn instantiate(f: &'static Fmu3, me: bool, event_mode: bool, token: Option<&str>
                 false,
                 false,
                 event_mode,
-                false,
+                early_return,
                 std::ptr::null(),
                 0,
                 env,
@@ -344,16 +353,23 @@ impl I3 {
     }
 
     fn step(&self, t: f64, h: f64) -> (c_int, f64) {
+        let (s, flags, last) = self.step_flags(t, h);
+        if s == OK {
+            assert_eq!(flags, (0, 0, 0));
+        }
+        (s, last)
+    }
+
+    /// fmi3DoStep: status, (eventHandlingNeeded, terminateSimulation, earlyReturn),
+    /// lastSuccessfulTime.
+    fn step_flags(&self, t: f64, h: f64) -> (c_int, (u8, u8, u8), f64) {
         let (mut e, mut term, mut early, mut last) = (7u8, 7u8, 7u8, f64::NAN);
         let s = unsafe {
             (self.f.api.do_step)(
                 self.c, t, h, false, &mut e, &mut term, &mut early, &mut last,
             )
         };
-        if s == OK {
-            assert_eq!((e, term, early), (0, 0, 0));
-        }
-        (s, last)
+        (s, (e, term, early), last)
     }
 
     fn update(&self) -> (c_int, Option<f64>) {
@@ -538,7 +554,9 @@ fn co_simulation_event_mode_follows_the_standard() {
     assert_eq!(unsafe { (f.api.enter_step_mode)(i.c) }, OK);
     let mut t = 0.0;
     for k in 0..5 {
-        assert_eq!(i.step(t, 1e-3).0, OK);
+        // Each 1 ms step ends at one of the built-in observer's samples: an event.
+        let (st, flags, last) = i.step_flags(t, 1e-3);
+        assert_eq!((st, flags, last), (OK, (1, 0, 0), t + 1e-3));
         t += 1e-3;
         if k % 2 == 0 {
             assert_eq!(unsafe { (f.api.enter_event_mode)(i.c) }, OK);
@@ -760,6 +778,152 @@ fn fmi3_matches_fmi2_bit_for_bit_in_model_exchange() {
             assert_eq!(n3.map(f64::to_bits), n2.map(f64::to_bits));
             let (a, b) = outputs(&i3, &i2);
             assert_eq!(a, b, "{id} after the event");
+        }
+    }
+}
+
+#[test]
+fn event_mode_makes_the_observer_samples_events_with_early_return() {
+    let id = "UR10e_MomentumObserver";
+    let f = load(id);
+    // Early return allowed: a 2.5 ms step returns at the first sample, 1 ms.
+    let i = instantiate_with(f, false, (true, true), None);
+    i.init();
+    assert_eq!(i.update().0, OK);
+    assert_eq!(unsafe { (f.api.enter_step_mode)(i.c) }, OK);
+    assert_eq!(i.step_flags(0.0, 2.5e-3), (OK, (1, 0, 1), 1e-3));
+    assert_eq!(unsafe { (f.api.enter_event_mode)(i.c) }, OK);
+    assert_eq!(i.update().0, OK);
+    assert_eq!(unsafe { (f.api.enter_step_mode)(i.c) }, OK);
+    assert_eq!(i.step_flags(1e-3, 0.4e-3), (OK, (0, 0, 0), 1e-3 + 0.4e-3));
+    // Without early return: the step is taken whole, the event reported at its end.
+    let j = instantiate_with(f, false, (true, false), None);
+    j.init();
+    assert_eq!(j.update().0, OK);
+    assert_eq!(unsafe { (f.api.enter_step_mode)(j.c) }, OK);
+    assert_eq!(j.step_flags(0.0, 2.5e-3), (OK, (1, 0, 0), 2.5e-3));
+    // IK: every step updates the reference, an event in event mode.
+    let ik = load("UR10e_IK");
+    let k = instantiate_with(ik, false, (true, true), None);
+    k.init();
+    assert_eq!(k.update().0, OK);
+    assert_eq!(unsafe { (ik.api.enter_step_mode)(k.c) }, OK);
+    assert_eq!(k.step_flags(0.0, 1e-3), (OK, (1, 0, 0), 1e-3));
+    // The observer stepped to its samples by early returns gives the FMI 2.0 observer's
+    // residuals at the same points, bit for bit.
+    let i3 = instantiate_with(f, false, (true, true), None);
+    let i2 = common::Instance::new(common::fmu(id));
+    i3.init();
+    i2.init();
+    assert_eq!(i3.update().0, OK);
+    assert_eq!(unsafe { (f.api.enter_step_mode)(i3.c) }, OK);
+    let mut t = 0.0;
+    for k in 0..30 {
+        drive(&i3, &i2, k);
+        let (st, flags, last) = i3.step_flags(t, 3e-3);
+        assert_eq!((st, flags), (OK, (1, 0, 1)));
+        // The sample the step ended at: startTime + (k + 1) * period.
+        let h = (k + 1) as f64 * 1e-3 - t;
+        assert_eq!(last, t + h);
+        assert_eq!(i2.step(t, h), 0);
+        t = last;
+        assert_eq!(unsafe { (f.api.enter_event_mode)(i3.c) }, OK);
+        assert_eq!(i3.update().0, OK);
+        let (a, b) = outputs(&i3, &i2);
+        assert_eq!(a, b, "at t = {t}");
+        assert_eq!(unsafe { (f.api.enter_step_mode)(i3.c) }, OK);
+    }
+    assert!((t - 0.03).abs() < 1e-12);
+}
+
+/// A small fuzzer of the FMI 3.0 calls: random sequences (every state, wrong states, random
+/// value references and nValues, NaN and Inf, random times, FMU states, resets) on a CS, a CS
+/// event-mode and an ME instance of three models. No call may panic inside the library (that
+/// would be fmi3Fatal), and after fmi3Reset a normal start always works again.
+#[test]
+fn fuzzed_fmi3_calls_never_reach_fatal() {
+    let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+    let mut rnd = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        seed
+    };
+    for id in ["UR10e", "UR10e_IK", "UR10e_MomentumObserver"] {
+        let f = load(id);
+        let vrs: Vec<u32> = f.md.vars.iter().map(|v| v.vr).collect();
+        let size = |vr: u32| f.md.vars.iter().find(|v| v.vr == vr).map_or(1, Var3::len);
+        for mode in 0..3 {
+            let i = match mode {
+                0 => instantiate_with(f, false, (false, false), None),
+                1 => instantiate_with(f, false, (true, true), None),
+                _ => instantiate_with(f, true, (false, false), None),
+            };
+            assert!(!i.c.is_null());
+            let mut t = 0.0;
+            let mut state: *mut c_void = std::ptr::null_mut();
+            for _ in 0..1500 {
+                let r = rnd();
+                let pick: Vec<u32> = (0..(r >> 8) % 4)
+                    .map(|k| vrs[((r >> (16 + 4 * k)) as usize) % vrs.len()])
+                    .collect();
+                let mut n: usize = pick.iter().map(|&v| size(v)).sum();
+                if r & 0x10 != 0 {
+                    n = n.saturating_sub(1) + 2 * ((r >> 5) & 1) as usize;
+                }
+                let x = match (r >> 40) % 8 {
+                    0 => f64::NAN,
+                    1 => f64::INFINITY,
+                    2 => 1e300,
+                    _ => ((r >> 12) % 1000) as f64 * 1e-3 - 0.5,
+                };
+                let st = unsafe {
+                    match r % 16 {
+                        0 => (f.api.enter_init)(i.c, false, 0.0, 0.0, false, 0.0),
+                        1 => (f.api.exit_init)(i.c),
+                        2 => i.get(&pick, n).0,
+                        3 => i.set(&pick, &vec![x; n]),
+                        4 => {
+                            let h = if r & 0x20 != 0 { 1e-3 } else { x };
+                            let (s, _, last) = i.step_flags(t, h);
+                            if s == OK {
+                                t = last;
+                            }
+                            s
+                        }
+                        5 => i.update().0,
+                        6 => (f.api.enter_event_mode)(i.c),
+                        7 => (f.api.enter_step_mode)(i.c),
+                        8 => (f.api.enter_ctm)(i.c),
+                        9 => (f.api.set_time)(i.c, t + x.abs() * 1e-3),
+                        10 => {
+                            let mut v = vec![0.0; (r >> 20) as usize % 14];
+                            (f.api.get_derivatives)(i.c, v.as_mut_ptr(), v.len())
+                        }
+                        11 => (f.api.get_fmu_state)(i.c, &mut state),
+                        12 if !state.is_null() => (f.api.set_fmu_state)(i.c, state),
+                        13 => (f.api.terminate)(i.c),
+                        14 if r & 0x100 != 0 => {
+                            t = 0.0;
+                            (f.api.reset)(i.c)
+                        }
+                        _ => {
+                            let (mut a, mut b) = (0u8, 0u8);
+                            (f.api.completed_integrator_step)(i.c, false, &mut a, &mut b)
+                        }
+                    }
+                };
+                assert!(
+                    (0..=3).contains(&st),
+                    "{id} mode {mode}: status {st}: {:?}",
+                    i.logs().last()
+                );
+            }
+            unsafe {
+                assert_eq!((f.api.free_fmu_state)(i.c, &mut state), OK);
+                assert_eq!((f.api.reset)(i.c), OK);
+            }
+            i.init();
         }
     }
 }
