@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="UR10e_CollisionExperiment" guid="{7de7a463-fcb1-8e4b-8998-d31f49579a9e}" description="The collision experiment in one block: UR10e_CircleTrajectory -&gt; UR10e_IK -&gt; UR10e_ComputedTorque -&gt; the UR10e plant -&gt; a momentum observer, every period inside each communication step" version="0.1.0" generationTool="ur10e_fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="UR10e_CollisionExperiment" guid="{6755ba89-1d38-8239-a7cf-34e3f12af738}" description="The collision experiment in one block: UR10e_CircleTrajectory -&gt; UR10e_IK -&gt; UR10e_ComputedTorque -&gt; the UR10e plant -&gt; a momentum observer, every period inside each communication step" version="0.1.0" generationTool="ur10e_fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="UR10e_CollisionExperiment" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="UR10e_CollisionExperiment" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -701,13 +701,13 @@
     <ScalarVariable name="quat.z" valueReference="215" description="TCP orientation, canonical unit quaternion, z" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="ref.x" valueReference="216" description="TCP position x in the base frame" causality="output" variability="continuous">
+    <ScalarVariable name="ref.x" valueReference="216" description="Reference TCP position x in the base frame (the circle)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ref.y" valueReference="217" description="TCP position y in the base frame" causality="output" variability="continuous">
+    <ScalarVariable name="ref.y" valueReference="217" description="Reference TCP position y in the base frame (the circle)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="ref.z" valueReference="218" description="TCP position z in the base frame" causality="output" variability="continuous">
+    <ScalarVariable name="ref.z" valueReference="218" description="Reference TCP position z in the base frame (the circle)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="ref.quat.w" valueReference="219" description="TCP orientation, canonical unit quaternion, scalar part (&gt;= 0)" causality="output" variability="continuous">
@@ -788,19 +788,19 @@
       <Unknown index="201" dependencies=""/>
       <Unknown index="202" dependencies=""/>
       <Unknown index="203" dependencies=""/>
-      <Unknown index="204" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="205" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="206" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="207" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="208" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="209" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="210" dependencies=""/>
-      <Unknown index="211" dependencies=""/>
-      <Unknown index="212" dependencies=""/>
-      <Unknown index="213" dependencies=""/>
-      <Unknown index="214" dependencies=""/>
-      <Unknown index="215" dependencies=""/>
-      <Unknown index="216" dependencies=""/>
+      <Unknown index="204" dependencies="1 2 3 4 5 6 192 193 194 195 196 197 198 199 200 201 202 203"/>
+      <Unknown index="205" dependencies="1 2 3 4 5 6 192 193 194 195 196 197 198 199 200 201 202 203"/>
+      <Unknown index="206" dependencies="1 2 3 4 5 6 192 193 194 195 196 197 198 199 200 201 202 203"/>
+      <Unknown index="207" dependencies="1 2 3 4 5 6 192 193 194 195 196 197 198 199 200 201 202 203"/>
+      <Unknown index="208" dependencies="1 2 3 4 5 6 192 193 194 195 196 197 198 199 200 201 202 203"/>
+      <Unknown index="209" dependencies="1 2 3 4 5 6 192 193 194 195 196 197 198 199 200 201 202 203"/>
+      <Unknown index="210" dependencies="192 193 194 195 196 197"/>
+      <Unknown index="211" dependencies="192 193 194 195 196 197"/>
+      <Unknown index="212" dependencies="193 194 195 196 197"/>
+      <Unknown index="213" dependencies="192 193 194 195 196 197"/>
+      <Unknown index="214" dependencies="192 193 194 195 196 197"/>
+      <Unknown index="215" dependencies="192 193 194 195 196 197"/>
+      <Unknown index="216" dependencies="192 193 194 195 196 197"/>
       <Unknown index="217" dependencies=""/>
       <Unknown index="218" dependencies=""/>
       <Unknown index="219" dependencies=""/>
@@ -808,7 +808,7 @@
       <Unknown index="221" dependencies=""/>
       <Unknown index="222" dependencies=""/>
       <Unknown index="223" dependencies=""/>
-      <Unknown index="224" dependencies=""/>
+      <Unknown index="224" dependencies="192 193 194 195 196 197"/>
       <Unknown index="225" dependencies=""/>
       <Unknown index="226" dependencies=""/>
       <Unknown index="227" dependencies=""/>
@@ -827,12 +827,12 @@
       <Unknown index="240" dependencies=""/>
     </Outputs>
     <Derivatives>
-      <Unknown index="198" dependencies="198"/>
-      <Unknown index="199" dependencies="199"/>
-      <Unknown index="200" dependencies="200"/>
-      <Unknown index="201" dependencies="201"/>
-      <Unknown index="202" dependencies="202"/>
-      <Unknown index="203" dependencies="203"/>
+      <Unknown index="198" dependencies="198" dependenciesKind="constant"/>
+      <Unknown index="199" dependencies="199" dependenciesKind="constant"/>
+      <Unknown index="200" dependencies="200" dependenciesKind="constant"/>
+      <Unknown index="201" dependencies="201" dependenciesKind="constant"/>
+      <Unknown index="202" dependencies="202" dependenciesKind="constant"/>
+      <Unknown index="203" dependencies="203" dependenciesKind="constant"/>
       <Unknown index="204" dependencies="1 2 3 4 5 6 192 193 194 195 196 197 198 199 200 201 202 203"/>
       <Unknown index="205" dependencies="1 2 3 4 5 6 192 193 194 195 196 197 198 199 200 201 202 203"/>
       <Unknown index="206" dependencies="1 2 3 4 5 6 192 193 194 195 196 197 198 199 200 201 202 203"/>

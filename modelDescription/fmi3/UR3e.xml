@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="UR3e" instantiationToken="{4764af30-2080-83b1-8d84-34d1d372a875}" description="The whole UR3e in one block: forward-dynamics plant, TCP pose and a built-in momentum observer for collision detection" version="0.1.0" generationTool="ur10e_fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="UR3e" instantiationToken="{c8fb865d-0bb8-801c-8ac7-129a4836fd88}" description="The whole UR3e in one block: forward-dynamics plant, TCP pose and a built-in momentum observer for collision detection" version="0.1.0" generationTool="ur10e_fmu 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="UR3e" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="UR3e" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -145,16 +145,16 @@
   <ModelStructure>
     <Output valueReference="80" dependencies=""/>
     <Output valueReference="86" dependencies=""/>
-    <Output valueReference="92" dependencies="1 7"/>
-    <Output valueReference="98" dependencies=""/>
+    <Output valueReference="92" dependencies="1 7 80 86"/>
+    <Output valueReference="98" dependencies="80 86"/>
     <Output valueReference="99" dependencies=""/>
-    <Output valueReference="100" dependencies=""/>
-    <Output valueReference="101" dependencies=""/>
-    <Output valueReference="102" dependencies=""/>
-    <Output valueReference="103" dependencies=""/>
-    <Output valueReference="104" dependencies=""/>
-    <Output valueReference="105" dependencies=""/>
-    <Output valueReference="106" dependencies=""/>
+    <Output valueReference="100" dependencies="80"/>
+    <Output valueReference="101" dependencies="80"/>
+    <Output valueReference="102" dependencies="80"/>
+    <Output valueReference="103" dependencies="80"/>
+    <Output valueReference="104" dependencies="80"/>
+    <Output valueReference="105" dependencies="80"/>
+    <Output valueReference="106" dependencies="80"/>
     <Output valueReference="107" dependencies=""/>
     <Output valueReference="113" dependencies=""/>
     <Output valueReference="114" dependencies=""/>
