@@ -8,8 +8,7 @@
 use super::arm::{text, Arm, Ur10e};
 use super::circle::CircleParams;
 use super::common::{
-    declare_quaternion, set_position, set_quaternion, DynParams, ToolParams, J6,
-    JOINT_RANGE,
+    declare_quaternion, set_position, set_quaternion, DynParams, ToolParams, J6, JOINT_RANGE,
 };
 use super::ik::IkMemory;
 use super::observer::{MeasurementParams, ObserverCore, ObserverOutputs, ObserverParams};
