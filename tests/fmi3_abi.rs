@@ -155,7 +155,22 @@ struct Api3 {
     get_derivatives: unsafe extern "C" fn(Inst, *mut f64, size_t) -> c_int,
     set_time: unsafe extern "C" fn(Inst, f64) -> c_int,
     completed_integrator_step: unsafe extern "C" fn(Inst, bool, *mut u8, *mut u8) -> c_int,
+    directional: Derivative3,
+    adjoint: Derivative3,
 }
+
+/// fmi3GetDirectionalDerivative and fmi3GetAdjointDerivative.
+type Derivative3 = unsafe extern "C" fn(
+    Inst,
+    *const u32,
+    size_t,
+    *const u32,
+    size_t,
+    *const f64,
+    size_t,
+    *mut f64,
+    size_t,
+) -> c_int;
 
 struct Fmu3 {
     id: String,
@@ -222,6 +237,8 @@ fn load(id: &str) -> &'static Fmu3 {
             get_derivatives: sym(h, "fmi3GetContinuousStateDerivatives"),
             set_time: sym(h, "fmi3SetTime"),
             completed_integrator_step: sym(h, "fmi3CompletedIntegratorStep"),
+            directional: sym(h, "fmi3GetDirectionalDerivative"),
+            adjoint: sym(h, "fmi3GetAdjointDerivative"),
         }
     };
     let f: &'static Fmu3 = Box::leak(Box::new(Fmu3 {
@@ -925,5 +942,200 @@ fn fuzzed_fmi3_calls_never_reach_fatal() {
             }
             i.init();
         }
+    }
+}
+
+/// `(status, sensitivity)` of fmi3GetDirectionalDerivative (`adjoint = false`) or
+/// fmi3GetAdjointDerivative over array value references.
+fn derivative3(
+    i3: &I3,
+    adjoint: bool,
+    u: &[u32],
+    k: &[u32],
+    seed: &[f64],
+    n_out: usize,
+) -> (c_int, Vec<f64>) {
+    let mut out = vec![f64::NAN; n_out];
+    let f = if adjoint {
+        i3.f.api.adjoint
+    } else {
+        i3.f.api.directional
+    };
+    let s = unsafe {
+        f(
+            i3.c,
+            u.as_ptr(),
+            u.len(),
+            k.as_ptr(),
+            k.len(),
+            seed.as_ptr(),
+            seed.len(),
+            out.as_mut_ptr(),
+            n_out,
+        )
+    };
+    (s, out)
+}
+
+/// The FMI 3.0 derivatives are FMI 2.0's Jacobian: for every (output array, input array) pair
+/// of every UR10e model in CS (and the plant's state derivatives w.r.t. its states in ME), the
+/// directional derivative of each unit seed equals fmi2GetDirectionalDerivative's, the adjoint
+/// of each unit seed is the transposed row; the XML flags say the same as FMI 2.0's; a model
+/// without derivatives, `time` as a known and a wrong nSeed are refused.
+#[test]
+fn directional_and_adjoint_derivatives_are_the_fmi2_jacobian() {
+    let fmi2_xml = |id: &str| {
+        String::from_utf8(common::read_from_archive(
+            &common::archive_path(id),
+            "modelDescription.xml",
+        ))
+        .unwrap()
+    };
+    let fmi3_xml = |id: &str| {
+        let a = common::repo_root().join(format!("fmu/fmi3/{id}.fmu"));
+        String::from_utf8(common::read_from_archive(&a, "modelDescription.xml")).unwrap()
+    };
+    let mut compared = 0;
+    for id in UR10E {
+        let provides = fmi2_xml(id).contains(r#"providesDirectionalDerivative="true""#);
+        let xml3 = fmi3_xml(id);
+        assert_eq!(
+            xml3.contains(r#"providesDirectionalDerivatives="true""#),
+            provides,
+            "{id}"
+        );
+        assert_eq!(
+            xml3.contains(r#"providesAdjointDerivatives="true""#),
+            provides,
+            "{id}"
+        );
+        let i3 = I3::cs(id);
+        let i2 = common::Instance::new(common::fmu(id));
+        i3.init();
+        i2.init();
+        drive(&i3, &i2, 3);
+        let vars = |c: &str| -> Vec<&Var3> {
+            i3.f.md
+                .vars
+                .iter()
+                .filter(|v| v.causality == c && v.ty == "Float64")
+                .collect()
+        };
+        let (outs, ins) = (vars("output"), vars("input"));
+        if !provides {
+            let (u, k) = (outs[0], ins[0]);
+            let (s, _) = derivative3(&i3, false, &[u.vr], &[k.vr], &vec![1.0; k.len()], u.len());
+            assert_eq!(s, ERROR, "{id}");
+            assert!(
+                i3.last_error()
+                    .contains("provides no directional derivatives"),
+                "{}",
+                i3.last_error()
+            );
+            continue;
+        }
+        for u in &outs {
+            let u2 = i2.vrs(&u.fmi2_names());
+            for k in &ins {
+                let k2 = i2.vrs(&k.fmi2_names());
+                // Forward, one unit seed per known element: column j of the block.
+                let mut block = vec![vec![0.0; k.len()]; u.len()];
+                for j in 0..k.len() {
+                    let mut seed = vec![0.0; k.len()];
+                    seed[j] = 1.0;
+                    let (s, col3) = derivative3(&i3, false, &[u.vr], &[k.vr], &seed, u.len());
+                    assert_eq!(s, OK, "{id} d{}/d{}: {}", u.name, k.name, i3.last_error());
+                    let mut col2 = vec![f64::NAN; u.len()];
+                    let s2 = unsafe {
+                        (i2.fmu.api.get_directional_derivative)(
+                            i2.c,
+                            u2.as_ptr(),
+                            u2.len(),
+                            k2.as_ptr(),
+                            k2.len(),
+                            seed.as_ptr(),
+                            col2.as_mut_ptr(),
+                        )
+                    };
+                    assert_eq!(s2, 0, "{id}");
+                    assert_eq!(col3, col2, "{id} d{}/d{}[{j}]", u.name, k.name);
+                    for (i, x) in col3.iter().enumerate() {
+                        block[i][j] = *x;
+                    }
+                }
+                // Adjoint, one unit seed per unknown element: row i of the block.
+                for (i, row) in block.iter().enumerate() {
+                    let mut seed = vec![0.0; u.len()];
+                    seed[i] = 1.0;
+                    let (s, r) = derivative3(&i3, true, &[u.vr], &[k.vr], &seed, k.len());
+                    assert_eq!(s, OK, "{id}: {}", i3.last_error());
+                    assert_eq!(&r, row, "{id} adjoint d{}[{i}]/d{}", u.name, k.name);
+                }
+                compared += u.len() * k.len();
+            }
+        }
+        // Refusals (each leaves the instance terminated, so each on its own instance).
+        let (Some(u), Some(k)) = (outs.first(), ins.first()) else {
+            continue; // no inputs (UR10e_CircleTrajectory): nothing is a known
+        };
+        let bad = I3::cs(id);
+        bad.init();
+        let (s, _) = derivative3(&bad, false, &[u.vr], &[0], &[1.0], u.len());
+        assert_eq!(s, ERROR, "{id}");
+        assert!(
+            bad.last_error()
+                .contains("time (value reference 0) is not a known"),
+            "{}",
+            bad.last_error()
+        );
+        let bad = I3::cs(id);
+        bad.init();
+        let (s, _) = derivative3(
+            &bad,
+            false,
+            &[u.vr],
+            &[k.vr],
+            &vec![1.0; k.len() + 1],
+            u.len(),
+        );
+        assert_eq!(s, ERROR, "{id}");
+        assert!(bad.last_error().contains("nSeed"), "{}", bad.last_error());
+    }
+    assert!(compared > 1000, "{compared} Jacobian entries compared");
+    // Model Exchange: the plant's der(qd) = qdd with respect to its states q, qd.
+    let id = "UR10e_Dynamics";
+    let i3 = instantiate(load(id), true, false, None);
+    i3.init();
+    let i2 = common::Instance::me(common::fmu(id));
+    i2.init_me_at(0.0);
+    let (qdd, q, qd) = (i3.var("qdd"), i3.var("q"), i3.var("qd"));
+    let qdd2 = i2.vrs(&qdd.fmi2_names());
+    let states2 = [i2.vrs(&q.fmi2_names()), i2.vrs(&qd.fmi2_names())].concat();
+    for j in 0..12 {
+        let mut seed = vec![0.0; 12];
+        seed[j] = 1.0;
+        let (s, d3) = derivative3(&i3, false, &[qdd.vr], &[q.vr, qd.vr], &seed, 6);
+        assert_eq!(s, OK, "{}", i3.last_error());
+        let mut d2 = vec![f64::NAN; 6];
+        let s2 = unsafe {
+            (i2.fmu.api.get_directional_derivative)(
+                i2.c,
+                qdd2.as_ptr(),
+                6,
+                states2.as_ptr(),
+                12,
+                seed.as_ptr(),
+                d2.as_mut_ptr(),
+            )
+        };
+        assert_eq!(s2, 0);
+        assert_eq!(d3, d2, "ME dqdd/dx[{j}]");
+        // At rest qdd does not depend on q[1] (a vertical axis) nor, to first order, on qd
+        // (Coriolis terms are quadratic in qd, friction is off); on q[2..6] it does.
+        assert_eq!(
+            d3.iter().any(|x| *x != 0.0),
+            (1..6).contains(&j),
+            "ME dqdd/dx[{j}]: {d3:?}"
+        );
     }
 }

@@ -124,6 +124,12 @@ fn render(info: &ModelInfo) -> std::io::Result<String> {
         ],
     )?;
     let completed_step = info.me.needs_completed_integrator_step.to_string();
+    // Exact derivatives (the model's Jacobian hook), served forward and transposed.
+    let derivatives = if info.directional_derivatives {
+        "true"
+    } else {
+        "false"
+    };
     // In event mode a step over one of the observer's samples ends there (early return).
     let might_return_early = if info.me.sample_period.is_some() {
         "true"
@@ -139,8 +145,8 @@ fn render(info: &ModelInfo) -> std::io::Result<String> {
             ("canBeInstantiatedOnlyOncePerProcess", "false"),
             ("canGetAndSetFMUState", "true"),
             ("canSerializeFMUState", "true"),
-            ("providesDirectionalDerivatives", "false"),
-            ("providesAdjointDerivatives", "false"),
+            ("providesDirectionalDerivatives", derivatives),
+            ("providesAdjointDerivatives", derivatives),
             ("providesPerElementDependencies", "false"),
             ("needsCompletedIntegratorStep", &completed_step),
             ("providesEvaluateDiscreteStates", "false"),
@@ -155,8 +161,8 @@ fn render(info: &ModelInfo) -> std::io::Result<String> {
             ("canBeInstantiatedOnlyOncePerProcess", "false"),
             ("canGetAndSetFMUState", "true"),
             ("canSerializeFMUState", "true"),
-            ("providesDirectionalDerivatives", "false"),
-            ("providesAdjointDerivatives", "false"),
+            ("providesDirectionalDerivatives", derivatives),
+            ("providesAdjointDerivatives", derivatives),
             ("providesPerElementDependencies", "false"),
             ("canHandleVariableCommunicationStepSize", "true"),
             ("maxOutputDerivativeOrder", "0"),

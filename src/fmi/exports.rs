@@ -582,7 +582,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
         let Some(out) = slice_mut(dvUnknown, nUnknown) else {
             return null_argument(s, F, "dvUnknown");
         };
-        s.directional_derivative(unknowns, knowns, seed, out)
+        s.directional_derivative(F, false, unknowns, knowns, seed, out)
     })
 }
 

@@ -8,7 +8,7 @@
 //! variable 0), Float64/Int32/Boolean access (the other types, clocks, binaries and strings are
 //! refused: these models have none), fmi3DoStep's extra results, and the functions FMI 3.0
 //! names differently. What these FMUs do not provide (Scheduled Execution, configuration mode,
-//! directional and adjoint derivatives, variable dependencies at run time, output derivatives,
+//! variable dependencies at run time, output derivatives,
 //! fmi3EvaluateDiscreteStates) returns fmi3Error with one log sentence.
 //!
 //! Exported (`#[no_mangle]`) only in a library built with the feature `fmi3`.
@@ -802,45 +802,120 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
 }
 
 // ---------------------------------------------------------------------------------------------
-// Derivatives and configuration: not provided
+// Derivatives: from the same Jacobian as fmi2GetDirectionalDerivative
+
+/// fmi3GetDirectionalDerivative and fmi3GetAdjointDerivative: the unknowns and knowns are array
+/// value references, expanded to their elements (row-major); `nSeed` and `nSensitivity` count
+/// elements. `time` is not a known (the standard: no derivatives with respect to it).
+unsafe fn derivative(
+    instance: fmi3Instance,
+    function: &str,
+    adjoint: bool,
+    (unknowns, n_unknowns): (*const fmi3ValueReference, size_t),
+    (knowns, n_knowns): (*const fmi3ValueReference, size_t),
+    (seed, n_seed): (*const fmi3Float64, size_t),
+    (sensitivity, n_sensitivity): (*mut fmi3Float64, size_t),
+) -> fmi3Status {
+    with3(instance, function, |s| {
+        if let Err(st) = plausible(s, function, n_unknowns, n_seed.max(n_sensitivity))
+            .and_then(|()| plausible(s, function, n_knowns, n_seed.max(n_sensitivity)))
+        {
+            return st;
+        }
+        let Some(unknowns) = slice(unknowns, n_unknowns) else {
+            return null_argument(s, function, "unknowns");
+        };
+        let Some(knowns) = slice(knowns, n_knowns) else {
+            return null_argument(s, function, "knowns");
+        };
+        let Some(seed) = slice(seed, n_seed) else {
+            return null_argument(s, function, "seed");
+        };
+        let Some(out) = slice_mut(sensitivity, n_sensitivity) else {
+            return null_argument(s, function, "sensitivity");
+        };
+        let info = s.info();
+        with_scratch(|sc| {
+            let mut elements = |vrs: &[u32], what: &str| -> Result<Vec<u32>, String> {
+                let n = vrs
+                    .iter()
+                    .map(|&vr| info.array_by_vr(vr).map_or(1, |a| a.len as usize))
+                    .sum();
+                match expand(info, function, VarType::Real, vrs, n, &mut sc.vrs) {
+                    Ok(false) => Ok(sc.vrs.clone()),
+                    Ok(true) => Err(format!("{function}: time (value reference 0) is not {what} of a directional derivative.")),
+                    Err(msg) => Err(msg),
+                }
+            };
+            let u = match elements(unknowns, "an unknown") {
+                Ok(u) => u,
+                Err(msg) => return s.fail(&msg),
+            };
+            let k = match elements(knowns, "a known") {
+                Ok(k) => k,
+                Err(msg) => return s.fail(&msg),
+            };
+            let (n_in, n_out, seed_of, out_of) = if adjoint {
+                (u.len(), k.len(), "unknowns", "knowns")
+            } else {
+                (k.len(), u.len(), "knowns", "unknowns")
+            };
+            if n_seed != n_in || n_sensitivity != n_out {
+                return s.fail(&format!("{function}: nSeed = {n_seed} and nSensitivity = {n_sensitivity} must be the {n_in} elements of the {seed_of} and the {n_out} of the {out_of}."));
+            }
+            s.directional_derivative(function, adjoint, &u, &k, seed, out)
+        })
+    })
+}
 
 #[cfg_attr(feature = "fmi3", no_mangle)]
 pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
     instance: fmi3Instance,
-    _unknowns: *const fmi3ValueReference,
-    _nUnknowns: size_t,
-    _knowns: *const fmi3ValueReference,
-    _nKnowns: size_t,
-    _seed: *const fmi3Float64,
-    _nSeed: size_t,
-    _sensitivity: *mut fmi3Float64,
-    _nSensitivity: size_t,
+    unknowns: *const fmi3ValueReference,
+    nUnknowns: size_t,
+    knowns: *const fmi3ValueReference,
+    nKnowns: size_t,
+    seed: *const fmi3Float64,
+    nSeed: size_t,
+    sensitivity: *mut fmi3Float64,
+    nSensitivity: size_t,
 ) -> fmi3Status {
-    not_provided(
+    derivative(
         instance,
         "fmi3GetDirectionalDerivative",
-        "not provided by this FMU (providesDirectionalDerivatives = false).",
+        false,
+        (unknowns, nUnknowns),
+        (knowns, nKnowns),
+        (seed, nSeed),
+        (sensitivity, nSensitivity),
     )
 }
 
 #[cfg_attr(feature = "fmi3", no_mangle)]
 pub unsafe extern "C" fn fmi3GetAdjointDerivative(
     instance: fmi3Instance,
-    _unknowns: *const fmi3ValueReference,
-    _nUnknowns: size_t,
-    _knowns: *const fmi3ValueReference,
-    _nKnowns: size_t,
-    _seed: *const fmi3Float64,
-    _nSeed: size_t,
-    _sensitivity: *mut fmi3Float64,
-    _nSensitivity: size_t,
+    unknowns: *const fmi3ValueReference,
+    nUnknowns: size_t,
+    knowns: *const fmi3ValueReference,
+    nKnowns: size_t,
+    seed: *const fmi3Float64,
+    nSeed: size_t,
+    sensitivity: *mut fmi3Float64,
+    nSensitivity: size_t,
 ) -> fmi3Status {
-    not_provided(
+    derivative(
         instance,
         "fmi3GetAdjointDerivative",
-        "not provided by this FMU (providesAdjointDerivatives = false).",
+        true,
+        (unknowns, nUnknowns),
+        (knowns, nKnowns),
+        (seed, nSeed),
+        (sensitivity, nSensitivity),
     )
 }
+
+// ---------------------------------------------------------------------------------------------
+// Configuration: not provided
 
 #[cfg_attr(feature = "fmi3", no_mangle)]
 pub unsafe extern "C" fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> fmi3Status {

@@ -221,7 +221,10 @@ impl Interface {
             (_, SetupExperiment | EnterInitializationMode) => &[Instantiated],
             (_, ExitInitializationMode) => &[InitializationMode],
             (CS, Terminate) => &[EventMode, StepComplete],
-            (CS, Get) => &[InitializationMode, EventMode, StepComplete, Terminated],
+            // (FMI 3.0: fmi3GetDirectionalDerivative and fmi3GetAdjointDerivative where fmi3GetFloat64 is.)
+            (CS, Get | GetDirectionalDerivative) => {
+                &[InitializationMode, EventMode, StepComplete, Terminated]
+            }
             (CS, SetReal | SetDiscrete) => {
                 &[Instantiated, InitializationMode, EventMode, StepComplete]
             }
@@ -238,7 +241,14 @@ impl Interface {
             (ME, EnterEventMode | CompletedIntegratorStep | SetContinuousStates) => {
                 &[ContinuousTimeMode]
             }
-            (ME, Get | GetContinuousStates | GetDerivatives | GetNominalsOfContinuousStates) => &[
+            (
+                ME,
+                Get
+                | GetContinuousStates
+                | GetDerivatives
+                | GetNominalsOfContinuousStates
+                | GetDirectionalDerivative,
+            ) => &[
                 InitializationMode,
                 EventMode,
                 ContinuousTimeMode,
@@ -395,9 +405,14 @@ pub trait Slave {
     fn enter_continuous_time_mode(&mut self) -> fmi2Status;
     /// `(status, enterEventMode, terminateSimulation)`.
     fn completed_integrator_step(&mut self) -> (fmi2Status, bool, bool);
-    /// fmi2GetDirectionalDerivative: `out[i] = sum_j d unknowns[i] / d knowns[j] * seed[j]`.
+    /// fmi2GetDirectionalDerivative and fmi3GetDirectionalDerivative (`function`):
+    /// `out[i] = sum_j d unknowns[i] / d knowns[j] * seed[j]`; with `adjoint`
+    /// (fmi3GetAdjointDerivative) the transposed product, `seed` over the unknowns and
+    /// `out[j] = sum_i seed[i] * d unknowns[i] / d knowns[j]`. Element value references.
     fn directional_derivative(
         &mut self,
+        function: &str,
+        adjoint: bool,
         unknowns: &[u32],
         knowns: &[u32],
         seed: &[f64],
@@ -1277,18 +1292,19 @@ impl<M: Model> Slave for Instance<M> {
 
     fn directional_derivative(
         &mut self,
+        function: &str,
+        adjoint: bool,
         unknowns: &[u32],
         knowns: &[u32],
         seed: &[f64],
         out: &mut [f64],
     ) -> fmi2Status {
-        const F: &str = "fmi2GetDirectionalDerivative";
-        if let Err(s) = self.in_phase(F, Call::GetDirectionalDerivative) {
+        if let Err(s) = self.in_phase(function, Call::GetDirectionalDerivative) {
             return s;
         }
         let id = self.info.identifier;
         let Some(jac) = self.jac.as_deref() else {
-            return self.fail(&format!("{F}: {id} provides no directional derivatives (providesDirectionalDerivative = false)."));
+            return self.fail(&format!("{function}: {id} provides no directional derivatives (its modelDescription.xml says so: providesDirectionalDerivative{} = false).", if function.starts_with("fmi3") { "s" } else { "" }));
         };
         let knowns_are = match self.interface {
             Interface::CoSimulation => "the Real inputs",
@@ -1299,7 +1315,7 @@ impl<M: Model> Slave for Instance<M> {
                 None => format!("value reference {vr} is not a variable of {id}"),
                 Some(v) => format!("{} is not a Real output of {id}", v.name),
             };
-            return self.fail(&format!("{F}: {what}; the unknowns are the Real outputs (and state derivatives) of the ModelStructure."));
+            return self.fail(&format!("{function}: {what}; the unknowns are the Real outputs (and state derivatives) of the ModelStructure."));
         }
         if let Some(&vr) = knowns.iter().find(|&&vr| jac.col(vr).is_none()) {
             let what = match self.info.var(vr) {
@@ -1310,35 +1326,50 @@ impl<M: Model> Slave for Instance<M> {
                     self.interface.name()
                 ),
             };
-            return self.fail(&format!("{F}: {what}; the knowns are {knowns_are}."));
+            return self.fail(&format!("{function}: {what}; the knowns are {knowns_are}."));
         }
         if let Some((j, x)) = seed.iter().enumerate().find(|(_, x)| !x.is_finite()) {
-            let name = &self.info.variables[knowns[j] as usize].name;
-            return self.fail(&format!("{F}: the seed {x} for {name} is not finite."));
+            let vr = if adjoint { unknowns[j] } else { knowns[j] };
+            let name = &self.info.variables[vr as usize].name;
+            return self.fail(&format!(
+                "{function}: the seed {x} for {name} is not finite."
+            ));
         }
         self.refresh();
         if !self.jac_valid {
             let jac = self.jac.as_deref_mut().expect("checked above");
             jac.clear();
             if let Err(why) = self.model.jacobian(&self.values, jac) {
-                return self.fail(&format!("{F}: {why}."));
+                return self.fail(&format!("{function}: {why}."));
             }
             jac.finish();
             self.jac_valid = true;
         }
         let jac = self.jac.as_deref().expect("checked above");
-        for (o, &u) in out.iter_mut().zip(unknowns) {
-            let r = jac.row(u).expect("checked above");
-            *o = knowns
-                .iter()
-                .zip(seed)
-                .map(|(&k, &d)| jac.at(r, jac.col(k).expect("checked above")) * d)
-                .sum();
+        if adjoint {
+            for (o, &k) in out.iter_mut().zip(knowns) {
+                let c = jac.col(k).expect("checked above");
+                *o = unknowns
+                    .iter()
+                    .zip(seed)
+                    .map(|(&u, &d)| jac.at(jac.row(u).expect("checked above"), c) * d)
+                    .sum();
+            }
+        } else {
+            for (o, &u) in out.iter_mut().zip(unknowns) {
+                let r = jac.row(u).expect("checked above");
+                *o = knowns
+                    .iter()
+                    .zip(seed)
+                    .map(|(&k, &d)| jac.at(r, jac.col(k).expect("checked above")) * d)
+                    .sum();
+            }
         }
         if let Some(i) = out.iter().position(|x| !x.is_finite()) {
-            let name = &self.info.variables[unknowns[i] as usize].name;
+            let vr = if adjoint { knowns[i] } else { unknowns[i] };
+            let name = &self.info.variables[vr as usize].name;
             return self.fail(&format!(
-                "{F}: the derivative of {name} is not finite at the current point."
+                "{function}: the derivative of {name} is not finite at the current point."
             ));
         }
         OK
