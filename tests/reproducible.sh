@@ -7,10 +7,11 @@
 #
 #   bash tests/reproducible.sh    (after `cargo run --release -- --require-all-platforms`)
 #
-# What the second folder builds: every FMI 2.0 archive (linux64 and win64) and the FMI 3.0
-# archives with x86_64-windows only, compared byte for byte, entry by entry for the FMI 3.0 ones
-# (docs/reproducibility.md says why the two Linux libraries of FMI 3.0 are left out of the full
-# run: the same toolchains and link as linux64, measured identical across folders).
+# What the second folder builds: every FMI 2.0 archive (linux64 and win64), compared byte for
+# byte, and the FMI 3.0 archives without their libraries, compared entry by entry
+# (docs/reproducibility.md says why the FMI 3.0 libraries are left out of the full run: the
+# same toolchains, flags and link as linux64 and win64, which it repeats; measured identical
+# across folders).
 # REPRO_ALL=1 (the deep tier) builds and compares every library of every archive.
 # REPRO_KEEP=1 keeps the copy (its path is printed).
 set -euo pipefail
@@ -43,7 +44,7 @@ start=$SECONDS
 log="$work/build.log"
 # --no-default-features: build-fmus needs none of the tools (calibrate's plotting crates), and
 # the FMU libraries are built without them either way, so the archives are the same bytes.
-skip=(--skip-platforms x86_64-linux,aarch64-linux)
+skip=(--skip-platforms x86_64-linux,x86_64-windows,aarch64-linux)
 [ "${REPRO_ALL:-0}" = 1 ] && skip=()
 if ! (cd "$copy" && env -u CARGO_TARGET_DIR cargo run --release --quiet --no-default-features -- --require-all-platforms "${skip[@]}") \
     >"$log" 2>&1; then
@@ -74,7 +75,7 @@ for md in modelDescription/*.xml; do # the crate's FMUs (not the container of ex
     fi
 done
 # The FMI 3.0 archives: byte for byte when the copy built every platform, else every entry the
-# copy has, and it lacks exactly the libraries of the platforms it skipped.
+# copy has, and it lacks exactly the libraries (binaries/) of the platforms it skipped.
 n3=0
 for md in modelDescription/fmi3/*.xml; do
     id=$(basename "$md" .xml)
@@ -89,11 +90,11 @@ for md in modelDescription/fmi3/*.xml; do
     mkdir -p "$work/a3/$id" "$work/b3/$id"
     unzip -q -o "$a" -d "$work/a3/$id"
     unzip -q -o "$b" -d "$work/b3/$id"
-    want=$( (cd "$work/a3/$id" && find . -type f | grep -v -e '^./binaries/x86_64-linux/' -e '^./binaries/aarch64-linux/' | sort) )
+    want=$( (cd "$work/a3/$id" && find . -type f | grep -v -e '^./binaries/' | sort) )
     have=$( (cd "$work/b3/$id" && find . -type f | sort) )
     if [ "$want" != "$have" ]; then
         status=1
-        echo "reproducible: $b has other entries than $a without its Linux libraries:" >&2
+        echo "reproducible: $b has other entries than $a without its libraries:" >&2
         diff <(echo "$want") <(echo "$have") >&2 || true
         continue
     fi
@@ -117,5 +118,5 @@ case "$glibc" in
         ;;
 esac
 what3="byte-identical"
-[ "${#skip[@]}" -eq 0 ] || what3="identical in every entry but the skipped x86_64-linux and aarch64-linux libraries"
+[ "${#skip[@]}" -eq 0 ] || what3="identical in every entry but the libraries (their builds skipped: REPRO_ALL=1 repeats them)"
 echo "reproducible: $n FMI 2.0 archives byte-identical and $n3 FMI 3.0 archives $what3 to a build in $copy (build ${build} s, zig toolchain created by the build, linux64 needs at most $glibc)"

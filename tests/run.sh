@@ -12,7 +12,7 @@
 #                             in a second folder; then the time budget below.
 #   bash tests/run.sh deep    the full run, then the AddressSanitizer build and its tests (about
 #                             450 s more), and the reproducibility build repeats the FMI 3.0
-#                             Linux libraries too (x86_64-linux, aarch64-linux): before a
+#                             libraries too (x86_64-linux, x86_64-windows, aarch64-linux): before a
 #                             release, after a change to the FMI layer's memory handling or to a
 #                             toolchain.
 #
@@ -144,8 +144,8 @@ cargo run --release --quiet -- --require-all-platforms
 
 # The second build from nothing in another folder takes the CPU the foreground steps leave (the
 # single-threaded test runs, valgrind, most of pytest) from here to the end of the run.
-# The deep tier repeats every library; the full run every FMI 2.0 one and the Windows DLLs of
-# FMI 3.0 (docs/reproducibility.md: why the FMI 3.0 Linux libraries are left out of it).
+# The deep tier repeats every library; the full run every FMI 2.0 one and the FMI 3.0 archives'
+# other entries (docs/reproducibility.md: why the FMI 3.0 libraries are left out of it).
 REPRO="reproducible archives: every FMU built again in another folder, compared byte for byte (tests/reproducible.sh)"
 repro_all=0
 [ "$tier" = deep ] && repro_all=1
