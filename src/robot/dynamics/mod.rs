@@ -243,6 +243,7 @@ pub(crate) mod test_support {
     use super::*;
     use crate::robot::params::InertiaModel;
     use crate::robot::testutil::Rng;
+    use nalgebra::Matrix6;
 
     /// A model with payload, friction and armature, to exercise every term.
     pub fn loaded_model(inertia: InertiaModel) -> DynModel {
@@ -267,5 +268,22 @@ pub(crate) mod test_support {
 
     pub fn random_vec(rng: &mut Rng, scale: f64) -> Vector6<f64> {
         Vector6::from_fn(|_, _| rng.uniform(-scale, scale))
+    }
+
+    /// Central differences of `f` in each coordinate of `x`, step `h`: column `k` is
+    /// `(f(x + h e_k) - f(x - h e_k)) / 2h`.
+    pub fn central(
+        f: impl Fn(&Vector6<f64>) -> Vector6<f64>,
+        x: &Vector6<f64>,
+        h: f64,
+    ) -> Matrix6<f64> {
+        let mut d = Matrix6::zeros();
+        for k in 0..6 {
+            let (mut xp, mut xm) = (*x, *x);
+            xp[k] += h;
+            xm[k] -= h;
+            d.set_column(k, &((f(&xp) - f(&xm)) / (2.0 * h)));
+        }
+        d
     }
 }

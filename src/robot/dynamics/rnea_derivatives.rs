@@ -365,25 +365,9 @@ mod tests {
     use super::*;
     use crate::robot::dynamics::crba::mass_matrix;
     use crate::robot::dynamics::rnea::{gravity_torque, inverse_dynamics, rnea};
-    use crate::robot::dynamics::test_support::{loaded_model, random_vec};
+    use crate::robot::dynamics::test_support::{central, loaded_model, random_vec};
     use crate::robot::params::{InertiaModel, Robot};
     use crate::robot::testutil::{random_q, Rng};
-
-    /// Central differences of `f` in each coordinate of `x`, step `h`.
-    fn central(
-        f: impl Fn(&Vector6<f64>) -> Vector6<f64>,
-        x: &Vector6<f64>,
-        h: f64,
-    ) -> Matrix6<f64> {
-        let mut d = Matrix6::zeros();
-        for k in 0..6 {
-            let (mut xp, mut xm) = (*x, *x);
-            xp[k] += h;
-            xm[k] -= h;
-            d.set_column(k, &((f(&xp) - f(&xm)) / (2.0 * h)));
-        }
-        d
-    }
 
     fn rel(a: &Matrix6<f64>, b: &Matrix6<f64>) -> f64 {
         (a - b).abs().max() / b.abs().max().max(1.0)
