@@ -124,6 +124,17 @@ fn release_profile() -> bool {
         .unwrap_or(true)
 }
 
+/// Each built library's platform and bytes (read before the next build may overwrite it).
+fn read_libraries(built: &[Built]) -> Result<Vec<(&'static str, Vec<u8>)>, String> {
+    built
+        .iter()
+        .map(|b| {
+            let bytes = std::fs::read(&b.path).map_err(|e| format!("{}: {e}", b.path.display()))?;
+            Ok((b.platform, bytes))
+        })
+        .collect()
+}
+
 fn build_fmus(root: &Path, strict: bool, skip: &[String]) -> Result<(), String> {
     let release = release_profile();
     let mut missing = Vec::new();
@@ -141,15 +152,7 @@ fn build_fmus(root: &Path, strict: bool, skip: &[String]) -> Result<(), String> 
         target_subdir: "win64",
     };
     let built = build_libraries(root, &linux, &win, strict, &mut missing)?;
-    let bytes: Vec<(&str, Vec<u8>)> = built
-        .iter()
-        .map(|b| {
-            Ok((
-                b.platform,
-                std::fs::read(&b.path).map_err(|e| e.to_string())?,
-            ))
-        })
-        .collect::<Result<_, String>>()?;
+    let bytes = read_libraries(&built)?;
     let binaries: Vec<archive::Binary> = bytes
         .iter()
         .map(|(platform, library)| archive::Binary { platform, library })
@@ -184,15 +187,7 @@ fn build_fmi3_fmus(
     missing: &mut Vec<String>,
 ) -> Result<(), String> {
     let built = targets::build_fmi3(root, release, strict, skip, missing)?;
-    let bytes: Vec<(&str, Vec<u8>)> = built
-        .iter()
-        .map(|b| {
-            Ok((
-                b.platform,
-                std::fs::read(&b.path).map_err(|e| e.to_string())?,
-            ))
-        })
-        .collect::<Result<_, String>>()?;
+    let bytes = read_libraries(&built)?;
     let binaries: Vec<archive::Binary> = bytes
         .iter()
         .map(|(platform, library)| archive::Binary { platform, library })
