@@ -6,7 +6,7 @@ does not, the call is refused. UR10e_FK's derivatives against Pinocchio's frame 
 
 from __future__ import annotations
 
-import ctypes
+import sys
 
 import numpy as np
 import pytest
@@ -14,32 +14,18 @@ from fmpy.fmi2 import FMU2Model, FMU2Slave
 from fmpy.fmi1 import FMICallException
 
 import reference as ref
-from conftest import fmu_path, load_model
+from conftest import REPO_ROOT, fmu_path, load_model
 from fmu_helpers import _CALLBACKS
+
+# The state access of examples/linearize.py (fmpy passes the C arrays through).
+sys.path.insert(0, str(REPO_ROOT / "examples"))
+from linearize import get_states, set_states  # noqa: E402
 
 ROBOTS = ["UR10e", "UR3e", "UR5e", "UR16e"]
 MODELS = ["FK", "IK", "InverseDynamics", "Dynamics", "MomentumObserver", "ComputedTorque",
           "CircleTrajectory", ""]
 ALL = [f"{r}_{m}" if m else r for r in ROBOTS for m in MODELS]
 SEED = 20261221
-
-
-def get_states(fmu, n):
-    """fmi2GetContinuousStates as an array (fmpy passes the C array through)."""
-    x = (ctypes.c_double * n)()
-    fmu.getContinuousStates(x, n)
-    return np.array(x)
-
-
-def set_states(fmu, x):
-    x = np.ascontiguousarray(x, dtype=float)
-    fmu.setContinuousStates((ctypes.c_double * len(x))(*x), len(x))
-
-
-def get_derivatives(fmu, n):
-    dx = (ctypes.c_double * n)()
-    fmu.getDerivatives(dx, n)
-    return np.array(dx)
 
 
 def _lists(md, me):
